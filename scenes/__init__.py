@@ -1,0 +1,1 @@
+"""Shipped scene files (TOML), one per reference bed in CASES.md."""

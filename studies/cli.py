@@ -1,0 +1,60 @@
+"""The `spoutbed` command line.
+
+Exit status: 0 success; 2 bad input (one line naming the key and the rule, nothing written);
+3 a capability that has not landed yet (named, nothing faked).
+"""
+import argparse
+import sys
+
+from .errors import NotAvailable, SceneError
+
+
+def _scene_args(p, out=False):
+    p.add_argument("scene", metavar="SCENE", help="scene file (TOML) or name of a shipped scene")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                   help="override a scene key (repeatable), e.g. --set numerics.mesh_ratio=3")
+    if out:
+        p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(prog="spoutbed", description="Spouted beds through TFM and CFD-DEM, "
+                                     "compared with measurements and with the cost of each run.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    p = sub.add_parser("check", help="validate a scene and print it resolved, with derived quantities")
+    _scene_args(p)
+    p.add_argument("--model", choices=["tfm", "dem"], help="check for one model only")
+    p = sub.add_parser("mesh", help="build the scene's mesh: XDMF, VTU, PNG picture and quality report")
+    _scene_args(p, out=True)
+    p = sub.add_parser("run", help="run a scene through one model")
+    _scene_args(p, out=True)
+    p.add_argument("--model", choices=["tfm", "dem"], required=True)
+    p = sub.add_parser("effects", help="list the effects a scene can switch on")
+    p.add_argument("--model", choices=["tfm", "dem"], help="only effects of this model")
+    p = sub.add_parser("scenes", help="list the shipped scenes")
+    p = sub.add_parser("docs", help="regenerate docs/scene-keys.md and docs/effects.md")
+    p.add_argument("--out", default="docs", metavar="DIR")
+    p = sub.add_parser("demo", help="the embedded default study (today: check and mesh of zhao2008-slot)")
+    p.add_argument("--out", default="demo-out", metavar="DIR")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE")
+    return parser
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    from . import commands
+    try:
+        return getattr(commands, "cmd_" + args.command)(args) or 0
+    except SceneError as exc:
+        print(f"spoutbed: error: {exc}", file=sys.stderr)
+        return 2
+    except NotAvailable as exc:
+        print(f"spoutbed: not available: {exc}", file=sys.stderr)
+        return 3
+    except KeyboardInterrupt:
+        print("spoutbed: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

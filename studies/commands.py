@@ -1,0 +1,72 @@
+"""What each `spoutbed` subcommand does (argument parsing lives in cli.py)."""
+import pathlib
+import sys
+
+from . import progress
+from .errors import NotAvailable, SceneError
+from .scene import load_scene, shipped_scenes
+
+DEFAULT_SCENE = "zhao2008-slot"
+
+
+def cmd_check(args):
+    from .scene_text import check_text
+    scene = load_scene(args.scene, args.overrides, models=[args.model] if args.model else None)
+    print(check_text(scene))
+
+
+def _refuse_existing_file(out):
+    out = pathlib.Path(out)
+    if out.exists() and not out.is_dir():
+        raise SceneError("--out", "must be a folder, not a file", str(out))
+    return out
+
+
+def cmd_mesh(args):
+    scene = load_scene(args.scene, args.overrides)
+    out = _refuse_existing_file(args.out)
+    from .mesh_job import mesh_scene
+    mesh_scene(scene, out)
+
+
+def cmd_run(args):
+    load_scene(args.scene, args.overrides, models=[args.model])
+    _refuse_existing_file(args.out)
+    engine = {"tfm": "the two-fluid model engine (tfm/, issue 5)",
+              "dem": "the CFD-DEM engine (dem/ and coupling/, issues 3 and 4)"}[args.model]
+    raise NotAvailable(f"spoutbed run --model {args.model} needs {engine}, which has not landed yet; "
+                       "nothing was written")
+
+
+def cmd_effects(args):
+    from .effect_catalog import REGISTRY
+    from .scene_text import effects_text
+    print(effects_text(REGISTRY, args.model))
+
+
+def cmd_scenes(args):
+    for name, path in sorted(shipped_scenes().items()):
+        import tomllib
+        info = tomllib.loads(path.read_text()).get("scene", {})
+        print(f"{name:22s} {info.get('title', '')}")
+
+
+def cmd_docs(args):
+    from .docs_gen import write_docs
+    for path in write_docs(args.out):
+        print(f"wrote {path}")
+
+
+def cmd_demo(args):
+    """The default study on the embedded scene, as far as the engines go."""
+    from .mesh_job import mesh_scene
+    from .scene_text import check_text
+    total = 3
+    progress.step(1, total, f"check: scene {DEFAULT_SCENE}")
+    scene = load_scene(DEFAULT_SCENE, args.overrides)
+    print(check_text(scene))
+    progress.step(2, total, "mesh: build, picture and quality report")
+    out = _refuse_existing_file(args.out)
+    paths = mesh_scene(scene, out / "mesh")
+    progress.step(3, total, "engines: TFM and CFD-DEM have not landed yet; the demo stops after the mesh")
+    print(f"demo done: mesh picture {paths['png']}", file=sys.stderr)

@@ -1,0 +1,50 @@
+"""The CLI: check prints the resolved scene and derived quantities; run refuses until engines land."""
+import pytest
+
+from studies.cli import main
+from studies.docs_gen import effects_md, scene_keys_md
+
+
+def test_check_prints_resolved_scene_and_derived(capsys):
+    assert main(["check", "zhao2008-slot", "--set", "numerics.mesh_ratio=3"]) == 0
+    out = capsys.readouterr().out
+    assert "mesh_ratio = 3.0" in out and "[effects.contact-linear]" in out
+    for label in ("particles", "bed mass", "superficial velocity U", "inlet Reynolds number", "estimated cells"):
+        assert label in out
+    # hand computation: U = 26.68 m/s x 9 mm / 152 mm = 1.5797 m/s (seed 001: 1.58 m/s)
+    line = next(l for l in out.splitlines() if "superficial velocity U" in l)
+    assert float(line.split()[4]) == pytest.approx(26.68 * 9 / 152, rel=1e-5)
+
+
+def test_check_derives_count_from_bed_height(capsys):
+    """Flat 0.28 x 0.04 m bed, H0 0.2 m, fraction 0.6, d 2.5 mm: 0.6 x 2.24e-3 m3 / 8.18e-9 m3 = 164,285."""
+    assert main(["check", "yue2020-rect", "--set", "particles.count=0"]) == 2
+    capsys.readouterr()
+    import tomllib
+    from studies.derived import derived_quantities
+    from studies.scene import scene_from_table, read_scene_text
+    table = tomllib.loads(read_scene_text("yue2020-rect"))
+    del table["particles"]["count"]
+    rows = {d.label: d.value for d in derived_quantities(scene_from_table(table))}
+    assert rows["particles"] == pytest.approx(0.6 * 0.28 * 0.04 * 0.2 / (3.14159265 * 2.5e-3 ** 3 / 6), rel=1e-4)
+
+
+def test_run_refuses_until_engine_lands(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["run", "zhao2008-slot", "--model", "tfm", "--out", str(out)]) == 3
+    err = capsys.readouterr().err
+    assert "two-fluid model" in err and "nothing was written" in err and not out.exists()
+
+
+def test_effects_listing(capsys):
+    assert main(["effects", "--model", "dem"]) == 0
+    out = capsys.readouterr().out
+    assert "contact-linear" in out and "seed 001 Eqs. 11-16" in out and "granular-temperature-pde" not in out
+
+
+def test_committed_docs_match_the_code():
+    """docs/scene-keys.md and docs/effects.md are generated; regenerate with `spoutbed docs`."""
+    import pathlib
+    docs = pathlib.Path(__file__).resolve().parents[2] / "docs"
+    assert (docs / "scene-keys.md").read_text() == scene_keys_md()
+    assert (docs / "effects.md").read_text() == effects_md()
