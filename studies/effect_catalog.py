@@ -56,7 +56,7 @@ def _drag():
                "F/F_Stokes from lattice-Boltzmann fits of Beetstra, van der Hoef & Kuipers",
                "seed 003 ref. [10] (Beetstra et al., AIChE J. 53 (2007) 489)", "LBM-based drag (seed 003)"),
         Effect("drag-koch-hill", "drag", BOTH,
-               "F/F_Stokes = F0(alpha_s) + 1/2 F3(alpha_s) Re from lattice-Boltzmann fits",
+               "F/F_Stokes = F0(alpha_s) + F1(alpha_s) Re^2 or F2(alpha_s) + F3(alpha_s) Re (piecewise in Re)",
                "Hill, Koch & Ladd, J. Fluid Mech. 448 (2001) 243; Benyahia et al. 2006", "LBM-based drag"),
     ]
 
@@ -183,12 +183,12 @@ def _tfm():
                "p_s = alpha_s rho_s Theta [1 + 2 (1 + e) alpha_s g0]",
                "seed 001 Table 2 (Lun et al., J. Fluid Mech. 140 (1984) 223)", "kinetic + collisional pressure"),
         Effect("viscosity-syamlal-obrien", "granular-viscosity", TFM,
-               "mu_s = 4/5 alpha_s rho_s d g0 (1+e) sqrt(Theta/pi) + alpha_s rho_s d sqrt(pi Theta)/(6(3-e)) "
+               "mu_s = 4/5 alpha_s^2 rho_s d g0 (1+e) sqrt(Theta/pi) + alpha_s rho_s d sqrt(pi Theta)/(6(3-e)) "
                "[1 + 2/5 (1+e)(3e-1) alpha_s g0]",
                "seed 001 Table 2 (Syamlal, Rogers & O'Brien, MFIX theory guide 1993)", "shear viscosity"),
         Effect("viscosity-gidaspow", "granular-viscosity", TFM,
-               "mu_s = 4/5 alpha_s rho_s d g0 (1+e) sqrt(Theta/pi) + 10 rho_s d sqrt(pi Theta)/(96 alpha_s "
-               "(1+e) g0) [1 + 4/5 g0 alpha_s (1+e)]^2",
+               "mu_s = 4/5 alpha_s^2 rho_s d g0 (1+e) sqrt(Theta/pi) + 10 rho_s d sqrt(pi Theta)/(96 (1+e) g0) "
+               "[1 + 4/5 g0 alpha_s (1+e)]^2",
                "Gidaspow, Multiphase Flow and Fluidization (1994)", "shear viscosity"),
         Effect("bulk-viscosity-lun", "bulk-viscosity", TFM,
                "lambda_s = 4/3 alpha_s^2 rho_s d g0 (1+e) sqrt(Theta/pi)",

@@ -1,0 +1,259 @@
+"""Typed, validated parameters of the two-fluid model (SI units throughout).
+
+Every dataclass is frozen and checks itself in ``__post_init__``; a bad value raises
+``TFMParameterError`` (a ValueError) naming the field and the rule it breaks. Effect and parameter
+names are those of studies/effect_catalog.py, which ``studies/`` turns into these objects; the engine
+never reads files.
+
+Defaults are seed 001's Table 2 for the zhao2008-slot bed (glass, 2.03 mm, air).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Optional, Union
+
+from coupling.drag import DRAG_LAWS
+
+
+class TFMParameterError(ValueError):
+    """A TFM parameter breaks its rule; the message names the field."""
+
+
+def _fail(obj, name, rule, value):
+    raise TFMParameterError(f"{type(obj).__name__}.{name} {rule} (got {value!r})")
+
+
+def _number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _positive(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (_number(value) and value > 0):
+            _fail(obj, name, "must be a finite number > 0", value)
+
+
+def _non_negative(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (_number(value) and value >= 0):
+            _fail(obj, name, "must be a finite number >= 0", value)
+
+
+def _in_open_unit(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (_number(value) and 0 < value < 1):
+            _fail(obj, name, "must lie in (0, 1)", value)
+
+
+def _restitution(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (_number(value) and 0 < value <= 1):
+            _fail(obj, name, "must lie in (0, 1]", value)
+
+
+def _choice(obj, name, allowed):
+    value = getattr(obj, name)
+    if value not in allowed:
+        _fail(obj, name, f"must be one of {', '.join(sorted(allowed))}", value)
+
+
+@dataclass(frozen=True)
+class Particles:
+    """Solids: diameter d (m), density rho_s (kg/m3), particle-particle restitution e_ss (-),
+    packing limit alpha_max (-)."""
+    d: float = 2.03e-3
+    rho_s: float = 2380.0
+    e_ss: float = 0.9
+    alpha_max: float = 0.65
+
+    def __post_init__(self):
+        _positive(self, "d", "rho_s")
+        _restitution(self, "e_ss")
+        _in_open_unit(self, "alpha_max")
+
+
+@dataclass(frozen=True)
+class Gas:
+    """Gas: density rho_g (kg/m3), dynamic viscosity mu_g (Pa s). Air by default (CASES.md)."""
+    rho_g: float = 1.225
+    mu_g: float = 1.7894e-5
+
+    def __post_init__(self):
+        _positive(self, "rho_g", "mu_g")
+
+
+@dataclass(frozen=True)
+class GranularTemperaturePDE:
+    """Effect granular-temperature-pde (seed 001 Eqs. 3-4). conductivity: 'syamlal' (MFIX 1993) or
+    'gidaspow' (1994)."""
+    conductivity: str = "syamlal"
+    effect = "granular-temperature-pde"
+
+    def __post_init__(self):
+        _choice(self, "conductivity", {"syamlal", "gidaspow"})
+
+
+@dataclass(frozen=True)
+class GranularTemperatureAlgebraic:
+    """Effect granular-temperature-algebraic (Syamlal et al. 1993; van Wachem et al. 2001)."""
+    effect = "granular-temperature-algebraic"
+
+
+@dataclass(frozen=True)
+class FrictionalViscositySchaeffer:
+    """Effect frictional-viscosity-schaeffer: angle_of_internal_friction (deg), friction_packing_limit (-)."""
+    angle_of_internal_friction: float = 28.5
+    friction_packing_limit: float = 0.5
+    effect = "frictional-viscosity-schaeffer"
+
+    def __post_init__(self):
+        value = self.angle_of_internal_friction
+        if not (_number(value) and 0 < value < 90):
+            _fail(self, "angle_of_internal_friction", "must lie in (0, 90) degrees", value)
+        _in_open_unit(self, "friction_packing_limit")
+
+
+@dataclass(frozen=True)
+class FrictionalPressureJohnsonJackson:
+    """Effect frictional-pressure: p_fr = Fr (a - a_fr)^n / (a_max - a)^p; Fr (Pa), n, p (-)."""
+    friction_packing_limit: float = 0.5
+    Fr: float = 0.05
+    n: float = 2.0
+    p: float = 5.0
+    effect = "frictional-pressure"
+
+    def __post_init__(self):
+        _in_open_unit(self, "friction_packing_limit")
+        _positive(self, "Fr", "n", "p")
+
+
+@dataclass(frozen=True)
+class Closures:
+    """Which closure of each group (effect names of studies/effect_catalog.py).
+
+    Optional groups are None when the scene leaves them out: the term is then not in the forms."""
+    drag: str = "drag-gidaspow"
+    granular_temperature: Union[GranularTemperaturePDE, GranularTemperatureAlgebraic] = field(
+        default_factory=GranularTemperaturePDE)
+    radial_distribution: str = "radial-distribution-lun"
+    solids_pressure: str = "solids-pressure-lun"
+    granular_viscosity: str = "viscosity-syamlal-obrien"
+    bulk_viscosity: Optional[str] = "bulk-viscosity-lun"
+    frictional_viscosity: Optional[FrictionalViscositySchaeffer] = field(
+        default_factory=FrictionalViscositySchaeffer)
+    frictional_pressure: Optional[FrictionalPressureJohnsonJackson] = field(
+        default_factory=FrictionalPressureJohnsonJackson)
+
+    def __post_init__(self):
+        _choice(self, "drag", set(DRAG_LAWS))
+        _choice(self, "radial_distribution", {"radial-distribution-lun"})
+        _choice(self, "solids_pressure", {"solids-pressure-lun"})
+        _choice(self, "granular_viscosity", {"viscosity-syamlal-obrien", "viscosity-gidaspow"})
+        _choice(self, "bulk_viscosity", {"bulk-viscosity-lun", None})
+        if not isinstance(self.granular_temperature, (GranularTemperaturePDE, GranularTemperatureAlgebraic)):
+            _fail(self, "granular_temperature", "must be GranularTemperaturePDE or GranularTemperatureAlgebraic",
+                  self.granular_temperature)
+        if self.frictional_viscosity is not None and self.frictional_pressure is None:
+            _fail(self, "frictional_viscosity", "needs a frictional_pressure (Schaeffer scales with it)",
+                  self.frictional_viscosity)
+        if self.frictional_viscosity is not None and self.frictional_pressure is not None:
+            a, b = (self.frictional_viscosity.friction_packing_limit,
+                    self.frictional_pressure.friction_packing_limit)
+            if a != b:
+                _fail(self, "frictional_viscosity", f"friction_packing_limit must equal the frictional "
+                      f"pressure's ({b})", a)
+
+
+@dataclass(frozen=True)
+class WallJohnsonJackson:
+    """Effect wall-johnson-jackson: specularity phi' (-), particle-wall restitution_wall e_w (-)."""
+    specularity: float = 0.4
+    restitution_wall: float = 0.9
+    effect = "wall-johnson-jackson"
+
+    def __post_init__(self):
+        value = self.specularity
+        if not (_number(value) and 0 <= value <= 1):
+            _fail(self, "specularity", "must lie in [0, 1]", value)
+        _restitution(self, "restitution_wall")
+
+
+@dataclass(frozen=True)
+class WallNoSlip:
+    """Effect wall-solids-no-slip: u_s = 0 at walls."""
+    effect = "wall-solids-no-slip"
+
+
+@dataclass(frozen=True)
+class WallFreeSlip:
+    """Effect wall-solids-free-slip: u_s . n = 0, zero tangential stress."""
+    effect = "wall-solids-free-slip"
+
+
+SolidsWall = Union[WallJohnsonJackson, WallNoSlip, WallFreeSlip]
+
+
+@dataclass(frozen=True)
+class Inlet:
+    """Gas inlet: velocity (m/s, into the domain) reached by a linear ramp over ramp_time (s)."""
+    velocity: float = 26.68
+    ramp_time: float = 0.0
+
+    def __post_init__(self):
+        _positive(self, "velocity")
+        _non_negative(self, "ramp_time")
+
+    def velocity_at(self, t: float) -> float:
+        """u_in(t) = velocity min(t/ramp_time, 1) (velocity at once when ramp_time is 0)."""
+        if self.ramp_time == 0.0:
+            return self.velocity
+        return self.velocity * min(max(t, 0.0) / self.ramp_time, 1.0)
+
+
+@dataclass(frozen=True)
+class TimeStepping:
+    """dt (s) and end time t_end (s); a failed step is cut down to at least dt_min (s)."""
+    dt: float = 1e-4
+    t_end: float = 2.0
+    dt_min: float = 1e-7
+
+    def __post_init__(self):
+        _positive(self, "dt", "t_end", "dt_min")
+        if self.dt_min > self.dt:
+            _fail(self, "dt_min", f"must not exceed dt ({self.dt})", self.dt_min)
+
+
+@dataclass(frozen=True)
+class TFMParams:
+    """Everything the TFM engine needs besides the mesh. gravity (m/s2) points along -y."""
+    particles: Particles = field(default_factory=Particles)
+    gas: Gas = field(default_factory=Gas)
+    closures: Closures = field(default_factory=Closures)
+    solids_wall: SolidsWall = field(default_factory=WallJohnsonJackson)
+    inlet: Inlet = field(default_factory=Inlet)
+    time: TimeStepping = field(default_factory=TimeStepping)
+    gravity: float = 9.81
+    initial_alpha_s: float = 0.65
+    bed_height: float = 0.10
+
+    def __post_init__(self):
+        for name, kind in (("particles", Particles), ("gas", Gas), ("closures", Closures),
+                           ("inlet", Inlet), ("time", TimeStepping)):
+            if not isinstance(getattr(self, name), kind):
+                _fail(self, name, f"must be a {kind.__name__}", getattr(self, name))
+        if not isinstance(self.solids_wall, (WallJohnsonJackson, WallNoSlip, WallFreeSlip)):
+            _fail(self, "solids_wall", "must be WallJohnsonJackson, WallNoSlip or WallFreeSlip", self.solids_wall)
+        _non_negative(self, "gravity")
+        _positive(self, "bed_height")
+        value = self.initial_alpha_s
+        if not (_number(value) and 0 <= value <= self.particles.alpha_max):
+            _fail(self, "initial_alpha_s", f"must lie in [0, alpha_max = {self.particles.alpha_max}]", value)
+        for group in (self.closures.frictional_pressure, self.closures.frictional_viscosity):
+            if group is not None and group.friction_packing_limit >= self.particles.alpha_max:
+                _fail(group, "friction_packing_limit",
+                      f"must be below alpha_max = {self.particles.alpha_max}", group.friction_packing_limit)
