@@ -25,10 +25,23 @@ def gas_stress(alpha, mu, u):
 
 
 def phase_momentum_residual(u, v, p, alpha, rho, stress, beta, u_other, gravity, dx=ufl.dx,
-                            u_n=None, alpha_n=None, dt=None):
+                            u_n=None, alpha_n=None, dt=None, advective=False):
     """Residual of the momentum balance of the module docstring (steady when dt is None).
 
-    ``stress`` is the phase's viscous stress tensor (``gas_stress`` or the solids' tau_s - p_s I)."""
+    ``stress`` is the phase's viscous stress tensor (``gas_stress`` or the solids' tau_s - p_s I).
+    ``advective=True`` uses the form that continuity makes equivalent,
+    alpha rho [(u - u^n)/dt + (grad u) u]: its discrete kinetic energy does not grow where the
+    discrete velocity converges (div u < 0), which the divergence form's alpha rho u div u term does
+    for a phase whose own continuity is not imposed on the velocity space (the solids)."""
+    if advective:
+        residual = (alpha * rho * ufl.inner(ufl.grad(u) * u, v) * dx
+                    + ufl.inner(stress, ufl.grad(v)) * dx
+                    + alpha * ufl.inner(ufl.grad(p), v) * dx
+                    + beta * ufl.inner(u - u_other, v) * dx
+                    - alpha * rho * ufl.inner(gravity, v) * dx)
+        if dt is not None:
+            residual += alpha * rho * ufl.inner(u - u_n, v) / dt * dx
+        return residual
     residual = (ufl.inner(ufl.div(alpha * rho * ufl.outer(u, u)), v) * dx
                 + ufl.inner(stress, ufl.grad(v)) * dx
                 + alpha * ufl.inner(ufl.grad(p), v) * dx

@@ -1,4 +1,5 @@
-"""Sketch of the coupled two-fluid time step (planned; not implemented yet).
+"""Sketch of the coupled two-fluid time step (the plan; the implementation is tfm/coupled_forms.py + tfm/solver.py,
+which solve steps 3-5 monolithically by Newton instead of segregated with partial elimination).
 
 This module holds only the plan the solver will follow; the pieces that exist are named.
 Sources: Syamlal, Rogers & O'Brien, MFIX theory guide (1993); Passalacqua & Fox, Powder Technol. 213

@@ -20,14 +20,19 @@ momentum equation, not by this transport step (DESIGN.md).
 """
 import numpy as np
 import ufl
+from ufl.domain import extract_unique_domain
 from dolfinx import fem
 from dolfinx.fem.petsc import assemble_vector
 from petsc4py import PETSc
 
 
 def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None):
-    """Net outflow of alpha per cell tested with w: the facet terms of the module docstring."""
-    n = ufl.FacetNormal(w.ufl_function_space().mesh)
+    """Net outflow of alpha per cell tested with w: the facet terms of the module docstring.
+
+    ``w`` may be a component of a mixed test function; ``ds`` is where solids may cross the boundary
+    (the whole boundary by default; the coupled solver passes the outlet only, so walls are
+    impermeable to the transport whatever the discrete wall velocity)."""
+    n = ufl.FacetNormal(extract_unique_domain(w))
     un = 0.5 * (ufl.dot(u, n) + abs(ufl.dot(u, n)))
     form = (un("+") * alpha_n("+") - un("-") * alpha_n("-")) * ufl.jump(w) * ufl.dS + un * alpha_n * w * ds
     if alpha_inflow is not None:

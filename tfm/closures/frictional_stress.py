@@ -8,8 +8,10 @@ import math
 import ufl
 
 PACKING_GAP_FLOOR = 1e-3
-"""(alpha_max - alpha_s) is floored at this value in the Johnson-Jackson denominator, so the pressure
-is very large (1e12 Pa with the defaults) but finite at and beyond the packing limit."""
+"""Beyond alpha_max - PACKING_GAP_FLOOR the Johnson-Jackson pressure is continued by its tangent
+(value 1.1e12 Pa and slope 5.6e15 Pa with the defaults), so it stays finite, C1 and strictly
+increasing at and past the packing limit: a compressed bed is always pushed back, which an implicit
+(Newton) treatment of the solids pressure needs, and a bed cannot creep past alpha_max at no cost."""
 
 STRAIN_RATE_FLOOR = 1e-8
 """Added to I_2D (1/s^2) before its square root: a bed at rest has finite frictional viscosity."""
@@ -21,10 +23,15 @@ MU_FRICTION_MAX = 1e3
 def frictional_pressure_johnson_jackson(alpha_s, alpha_fr, alpha_max, fr=0.05, n=2.0, p=5.0,
                                         gap_floor=PACKING_GAP_FLOOR):
     """p_fr = Fr (alpha_s - alpha_fr)^n / (alpha_max - alpha_s)^p for alpha_s > alpha_fr, else 0
-    (Johnson & Jackson, J. Fluid Mech. 176 (1987) 67; Fr = 0.05 Pa, n = 2, p = 5)."""
+    (Johnson & Jackson, J. Fluid Mech. 176 (1987) 67; Fr = 0.05 Pa, n = 2, p = 5); for alpha_s above
+    a0 = alpha_max - gap_floor the tangent p_fr(a0) + p_fr'(a0) (alpha_s - a0),
+    p_fr'(a0) = p_fr(a0) [n/(a0 - alpha_fr) + p/gap_floor]."""
     excess = ufl.max_value(alpha_s - alpha_fr, 0.0)
     gap = ufl.max_value(alpha_max - alpha_s, gap_floor)
-    return fr * excess ** n / gap ** p
+    a0 = alpha_max - gap_floor
+    p0 = fr * (a0 - alpha_fr) ** n / gap_floor ** p
+    slope0 = p0 * (n / (a0 - alpha_fr) + p / gap_floor)
+    return ufl.conditional(ufl.gt(alpha_s, a0), p0 + slope0 * (alpha_s - a0), fr * excess ** n / gap ** p)
 
 
 def frictional_viscosity_schaeffer(pressure, alpha_s, alpha_fr, i2d, angle_deg=28.5,

@@ -1,0 +1,83 @@
+"""The coupled TFM step (tfm/solver.py) and its driver (tfm/run.py) on small closed and open columns.
+
+What is checked here, and against what:
+- solids volume in a closed box is conserved to round-off by the coupled step (exact discrete
+  identity of the DG0 upwind transport: interior fluxes cancel), with 0 <= alpha_s <= alpha_max up to
+  the Newton tolerance (BOUND_TOL = 1e-10; -1.2e-11 seen) and Theta >= 0 at every step. SHORT window only (30 steps of a settling column):
+  the settling column of 1000 steps does not run yet (a grid-scale solids-velocity instability near the
+  bed surface after about 0.03 s; see the tfm/ report), so the 1000-step requirement is not met.
+- the adaptive step raises TFMStepError with the time and the floor in its message, keeping the last
+  accepted state, when Newton cannot converge even at dt_min;
+- run_tfm returns its time series and averages, and a checkpoint restart reproduces the state.
+"""
+import numpy as np
+import pytest
+
+from rectangles import rectangle_bundle
+from tfm.params import (Closures, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallNoSlip)
+from tfm.run import load_checkpoint, run_tfm, sample_on_grid
+from tfm.solver import BOUND_TOL, TFMSolver, TFMStepError
+
+ALGEBRAIC = Closures(granular_temperature=GranularTemperatureAlgebraic())
+
+
+def settling_params(dt=1e-3, dt_min=1e-7):
+    return TFMParams(closures=ALGEBRAIC, solids_wall=WallNoSlip(), time=TimeStepping(dt=dt, t_end=1.0, dt_min=dt_min),
+                     initial_alpha_s=0.4, bed_height=0.03)
+
+
+@pytest.fixture(scope="module")
+def box():
+    return rectangle_bundle(0.02, 0.06, 4, 12)
+
+
+def test_closed_box_conserves_solids_and_stays_bounded(box):
+    solver = TFMSolver(box.mesh, box.facet_tags, settling_params())
+    solver.patch_bed()
+    volume = solver.alpha_values().sum()  # uniform crossed mesh: equal cell areas
+    lo, hi, theta_lo, drift = 1.0, 0.0, 0.0, 0.0
+    for _ in range(30):
+        solver.step()
+        a = solver.alpha_values()
+        lo, hi = min(lo, a.min()), max(hi, a.max())
+        theta_lo = min(theta_lo, solver.theta.x.array.min())
+        drift = max(drift, abs(a.sum() - volume) / volume)
+    print(f"\n30 coupled steps to t = {solver.t:.4f} s: relative solids drift {drift:.1e}, "
+          f"alpha_s in [{lo:.2e}, {hi:.5f}], min Theta {theta_lo:.1e}")
+    assert drift < 1e-12
+    assert lo >= -BOUND_TOL and hi <= 0.65
+    assert theta_lo >= 0.0
+    assert hi > 0.5  # the bed compacted
+
+
+def test_step_failure_raises_with_state_kept(box):
+    solver = TFMSolver(box.mesh, box.facet_tags, settling_params(dt=1e-3, dt_min=5e-4), newton_rtol=1e-30,
+                       newton_atol=1e-300, newton_max_it=1)
+    solver.patch_bed()
+    before = solver.w_n.x.array.copy()
+    with pytest.raises(TFMStepError, match=r"t = 0 s failed at dt = 0.0005 s \(floor dt_min = 0.0005 s\)"):
+        solver.step()
+    assert solver.t == 0.0
+    np.testing.assert_array_equal(solver.w_n.x.array, before)
+
+
+def test_run_series_averages_and_restart(tmp_path):
+    column = rectangle_bundle(0.02, 0.06, 4, 12, inlet=True, outlet=True)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallNoSlip(), inlet=Inlet(velocity=0.5, ramp_time=0.01),
+                       time=TimeStepping(dt=1e-3, t_end=1.0, dt_min=1e-7), initial_alpha_s=0.55, bed_height=0.03)
+    ckpt = tmp_path / "state.npz"
+    result = run_tfm(column, params, 0.003, checkpoint=ckpt, checkpoint_every=2)
+    assert result.series["t"][-1] == pytest.approx(0.003)
+    assert len(result.series["pressure_drop"]) == len(result.series["t"]) >= 3
+    assert np.all(np.isfinite(result.series["pressure_drop"]))
+    assert result.series["bed_height"][-1] == pytest.approx(0.03, rel=0.05)
+    assert set(result.averages) == {"alpha_s", "theta", "u_s", "u_g", "p"}
+    assert result.averages["alpha_s"].shape == (len(result.cell_centres),)
+    grid = sample_on_grid(result.cell_centres, result.averages["alpha_s"], np.linspace(-0.009, 0.009, 5),
+                          np.linspace(0.001, 0.059, 7))
+    assert grid.shape == (7, 5) and np.all(np.isfinite(grid))
+    # restart from the checkpoint: same state as the run's end
+    again = TFMSolver(column.mesh, column.facet_tags, params)
+    load_checkpoint(again, ckpt)
+    assert again.t == pytest.approx(0.003)
+    np.testing.assert_array_equal(again.w_n.x.array, result.solver.w_n.x.array)

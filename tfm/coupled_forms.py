@@ -1,0 +1,129 @@
+"""Residual of one backward-Euler step of the coupled two-fluid model (seed 001 Eqs. 1-2).
+
+Unknowns of step n -> n+1, one mixed Function w = (u_g, u_s, p, alpha_s): velocities P2, gas pressure
+P1 (shared by both phases), solids fraction DG0; alpha_g = 1 - alpha_s. Tested with (v_g, v_s, q, r):
+
+  gas      a_g rho_g [(u_g - u_g^n)/dt + (grad u_g) u_g] = -a_g grad p + div tau_g + a_g rho_g g
+                                                          + beta (u_s - u_g)
+  solids   a rho_s [(u_s - u_s^n)/dt + (grad u_s) u_s] = -a grad p - grad P_s(alpha_s) + div tau_s
+                                                          + a rho_s g + beta (u_g - u_s)
+  (Eq. 2 in advective form, tfm.phase_momentum: continuity removes the u d(alpha rho)/dt terms)
+  mixture  div(a_g u_g + alpha_s u_s) = 0        (sum of the phase continuities, a_g + alpha_s = 1)
+  solids continuity (alpha_s - alpha_s^n)/dt + div_h(alpha_s u_s) = 0   (DG0, upwind facet fluxes)
+
+All four are solved together (Newton, tfm.solver), so
+- drag is fully implicit in both velocities: the monolithic counterpart of partial elimination
+  (Syamlal 1993; Passalacqua & Fox 2011), stiff beta neither limits dt nor needs under-relaxation;
+- the solids pressure P_s = p_s,kin(alpha_s, Theta^n) + p_fr(alpha_s) is implicit through the new
+  volume fraction, whose transport uses the new solids velocity: the packing limit is held by the
+  frictional pressure (DESIGN.md), the discrete analogue of the dP_s/dalpha_s term in the
+  alpha equation of Passalacqua & Fox (2011, Sec. 3);
+- the solids continuity is implicit upwind: every interior facet flux leaves one cell and enters
+  its neighbour, so the total solids volume changes only by the outlet flux, to round-off, after
+  any Newton iterate (the flux terms cancel and the rest is linear in alpha_s); and with u_s given
+  its matrix is an M-matrix, so the converged alpha_s >= 0 for any dt.
+
+In the solids momentum a = max(alpha_s, ALPHA_FLOOR) (twoPhaseEulerFoam's alphaMin): empty cells
+carry "virtual" particles at the floor fraction that follow drag and buoyancy, so the system is never
+singular; gravity acts on alpha_s itself (virtual particles falling freely through the freeboard onto
+the bed surface made the step diverge), as do the continuity equations. The viscosities, the granular temperature and
+beta are lagged at the old state (Picard in time), which keeps Newton's Jacobian that of a
+quasi-linear system except for convection, P_s(alpha_s) and the transport.
+"""
+import ufl
+
+from coupling.drag import law_for
+from coupling.math_ops import UFL_OPS
+from tfm.closures.frictional_stress import frictional_pressure_johnson_jackson, frictional_viscosity_schaeffer
+from tfm.closures.granular_energy import viscous_stress
+from tfm.closures.granular_viscosity import VISCOSITIES, bulk_viscosity_lun
+from tfm.closures.radial_distribution import radial_distribution_lun
+from tfm.closures.solids_pressure import solids_pressure_lun
+from tfm.closures.strain_rate import second_invariant_deviatoric, strain_rate
+from tfm.phase_momentum import gas_stress, phase_momentum_residual
+from tfm.solids_continuity import upwind_flux_form
+
+ALPHA_FLOOR = 1e-6
+"""Floor of alpha_s in the solids momentum coefficients (inertia, buoyancy, gravity, drag)."""
+
+SOLIDS_VISCOSITY_FLOOR = 0.05
+"""Pa s per unit solids fraction added to mu_s: without it, dilute solids at Theta = 0 have neither
+pressure nor viscosity, the inviscid two-fluid system is ill-posed and grid-scale velocity modes grow
+at a rate independent of dt (seen at the top of a settling bed). 0.05 Pa s is below the kinetic
+viscosity of these beads at Theta = 0.01 m2/s2 (about 0.1 Pa s at alpha_s = 0.3)."""
+
+SLIP_FLOOR = 1e-8
+"""Added (squared) under the slip's square root: |u_g - u_s| is smooth at zero slip."""
+
+
+def momentum_fraction(alpha_s):
+    """a = max(alpha_s, ALPHA_FLOOR): the solids fraction of the solids momentum balance."""
+    return ufl.max_value(alpha_s, ALPHA_FLOOR)
+
+
+def exchange_coefficient(closures, c, alpha_s, u_g, u_s):
+    """beta(alpha_g, |u_g - u_s|) of the chosen drag law (coupling.drag, seed 001 Eqs. 22-28)."""
+    slip = ufl.sqrt(ufl.inner(u_g - u_s, u_g - u_s) + SLIP_FLOOR ** 2)
+    alpha_g = 1.0 - momentum_fraction(alpha_s)
+    return law_for(closures.drag)(UFL_OPS, alpha_g, slip, c.d, c.rho_g, c.mu_g)
+
+
+def frictional_pressure(closures, c, alpha_s):
+    """p_fr(alpha_s) (Johnson-Jackson), 0 when the scene has no frictional pressure."""
+    fp = closures.frictional_pressure
+    if fp is None:
+        return 0.0 * alpha_s
+    return frictional_pressure_johnson_jackson(alpha_s, fp.friction_packing_limit, c.alpha_max, fp.Fr, fp.n, fp.p)
+
+
+def solids_pressure(closures, c, alpha_s, theta, alpha_s_old):
+    """P_s = p_s,Lun(alpha_s, Theta, g0(alpha_s_old)) + p_fr(alpha_s) (seed 001 Table 2); g0 is lagged
+    (its derivative is infinite at alpha_s = 0)."""
+    g0 = radial_distribution_lun(alpha_s_old, c.alpha_max)
+    return solids_pressure_lun(alpha_s, c.rho_s, theta, c.e, g0) + frictional_pressure(closures, c, alpha_s)
+
+
+def solids_viscous_stress(closures, c, alpha_s, theta, u_s_old, u_s):
+    """tau_s(u_s) = 2 mu_s D + (lambda_s - 2/3 mu_s) tr D I with mu_s = mu_kin-col + mu_fr and lambda_s
+    evaluated at the old state (alpha_s, Theta, u_s_old) (MFIX guide; Schaeffer 1987)."""
+    g0 = radial_distribution_lun(alpha_s, c.alpha_max)
+    args = (alpha_s, c.rho_s, c.d, theta, c.e, g0)
+    mu = VISCOSITIES[closures.granular_viscosity](*args)
+    fv = closures.frictional_viscosity
+    if fv is not None:
+        i2d = second_invariant_deviatoric(strain_rate(u_s_old))
+        mu = mu + frictional_viscosity_schaeffer(frictional_pressure(closures, c, alpha_s), alpha_s,
+                                                 fv.friction_packing_limit, i2d, fv.angle_of_internal_friction)
+    lam = bulk_viscosity_lun(*args) if closures.bulk_viscosity is not None else 0.0 * alpha_s
+    mu = mu + momentum_fraction(alpha_s) * SOLIDS_VISCOSITY_FLOOR
+    return viscous_stress(mu, lam, strain_rate(u_s))
+
+
+def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all):
+    """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
+    e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
+    the whole boundary (mixture-flux boundary term)."""
+    u_g, u_s, p, alpha_s = ufl.split(w)
+    u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
+    v_g, v_s, q, r = tests
+    alpha_g, alpha_gn = 1.0 - alpha_s, 1.0 - alpha_sn
+    a, a_n = momentum_fraction(alpha_s), momentum_fraction(alpha_sn)
+    beta = exchange_coefficient(closures, c, alpha_sn, u_gn, u_sn)
+    sigma_s = (solids_viscous_stress(closures, c, alpha_sn, theta, u_sn, u_s)
+               - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
+
+    gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, gas_stress(alpha_g, c.mu_g, u_g), beta, u_s,
+                                  c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True)
+    gravity_on_solids = ufl.max_value(alpha_s, 0.0) / a * c.g  # a (alpha_s/a) rho_s g = alpha_s rho_s g
+    solids = phase_momentum_residual(u_s, v_s, p, a, c.rho_s, sigma_s, beta, u_g, gravity_on_solids, dx=dx,
+                                     u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True)
+    n = ufl.FacetNormal(extract_domain(w))
+    mixture_flux = alpha_g * u_g + alpha_s * u_s
+    mixture = -ufl.inner(mixture_flux, ufl.grad(q)) * dx + ufl.inner(mixture_flux, n) * q * ds_all
+    transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow)
+    return gas + solids + mixture + transport
+
+
+def extract_domain(expr):
+    """The mesh (ufl domain) of a UFL expression."""
+    return ufl.domain.extract_unique_domain(expr)

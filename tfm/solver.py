@@ -1,0 +1,349 @@
+"""The coupled two-fluid time step on dolfinx: Newton on tfm.coupled_forms, adaptive dt, bounds.
+
+    solver = TFMSolver(mesh, facet_tags, params)     # tags of meshes.tags (INLET, OUTLET, WALL)
+    solver.patch_bed()                               # alpha_s = initial_alpha_s below bed_height
+    report = solver.step()                           # one accepted step (dt may have been cut)
+
+Each step is one nonlinear solve of the backward-Euler system (PETSc SNES, Newton with a
+backtracking line search, LU), then the algebraic granular temperature at the new state. A step is
+rejected and retried from the saved state with dt/2 when Newton or the linear solve fails, when a
+field is not finite, or when 0 <= alpha_s <= alpha_max breaks by more than BOUND_TOL; dt grows back
+(x2 after GROW_AFTER accepted steps) up to params.time.dt. Below params.time.dt_min the solver
+raises TFMStepError and keeps the last accepted state: unconverged fields are never returned.
+
+Boundaries (meshes.tags): INLET gas u_g = (0, u_in(t)) (Inlet.velocity_at, a plug profile along +z),
+solids u_s = 0 and no solids inflow; OUTLET p = 0, natural (do-nothing) stress for both phases,
+solids leave by upwind outflow; WALL gas no-slip, solids no-slip (WallNoSlip) or u_s . n = 0 by a
+penalty with zero (WallFreeSlip) or Johnson-Jackson shear c_w u_slip (WallJohnsonJackson). The
+solids transport never crosses walls (tfm.solids_continuity), whatever the wall velocity.
+A domain without OUTLET facets is closed: p is pinned to 0 at its highest vertex.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import ufl
+from dolfinx import fem
+from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, create_matrix, create_vector, set_bc
+from mpi4py import MPI
+from petsc4py import PETSc
+
+from meshes import tags
+from tfm.closures.algebraic_temperature import algebraic_granular_temperature
+from tfm.closures.johnson_jackson_wall import wall_shear_coefficient
+from tfm.closures.radial_distribution import radial_distribution_lun
+from tfm.closures.strain_rate import strain_rate
+from tfm.coupled_forms import coupled_residual, exchange_coefficient, momentum_fraction
+from tfm.params import GranularTemperatureAlgebraic, TFMParams, WallJohnsonJackson, WallNoSlip
+
+BOUND_TOL = 1e-10
+"""A step whose alpha_s leaves [0, alpha_max] by more than this is rejected (dt cut)."""
+
+GROW_AFTER = 5
+"""Accepted steps in a row after which a cut dt is doubled again (up to params.time.dt)."""
+
+WALL_PENALTY = 1e4
+"""Normal-velocity penalty of the slip walls, in units of the solids inertia rho_s h/dt per area."""
+
+
+THETA_MAX = 10.0
+"""Upper bound of Theta (m2/s2), a fluctuation speed sqrt(3 Theta) of 5.5 m/s, well above spouted-bed
+values (below 1 m2/s2); the closed form diverges as alpha_s -> 0 under shear of the virtual particles."""
+
+THETA_ALPHA_MIN = 1e-4
+"""Theta = 0 in cells with less solids than this (no particles to fluctuate)."""
+
+QUADRATURE_DEGREE = 4
+"""Cell quadrature of the coupled residual (exact for the P2 mass and viscous terms)."""
+
+
+class TFMStepError(RuntimeError):
+    """A step failed even at the smallest allowed dt; the solver state is the last accepted one."""
+
+
+@dataclass(frozen=True)
+class StepReport:
+    """One accepted step: time reached, dt used, Newton iterations, number of dt cuts before success."""
+    t: float
+    dt: float
+    newton_iterations: int
+    cuts: int
+
+
+def _constants(mesh, params):
+    """fem.Constants of everything that may change between runs or steps (forms compile once)."""
+    def const(value):
+        return fem.Constant(mesh, PETSc.ScalarType(value))
+
+    c = type("Constants", (), {})()
+    c.dt = const(params.time.dt)
+    c.rho_g, c.mu_g = const(params.gas.rho_g), const(params.gas.mu_g)
+    c.rho_s, c.d = const(params.particles.rho_s), const(params.particles.d)
+    c.e, c.alpha_max = const(params.particles.e_ss), const(params.particles.alpha_max)
+    c.g = fem.Constant(mesh, np.array([0.0, -params.gravity], dtype=PETSc.ScalarType))
+    return c
+
+
+def mixed_space(mesh):
+    """W = (u_g P2 vector, u_s P2 vector, p P1, alpha_s DG0)."""
+    cell = mesh.ufl_cell()
+    vec = ufl.VectorElement("CG", cell, 2)
+    return fem.FunctionSpace(mesh, ufl.MixedElement([vec, vec, ufl.FiniteElement("CG", cell, 1),
+                                                     ufl.FiniteElement("DG", cell, 0)]))
+
+
+class _NewtonProblem:
+    """F and J callbacks of PETSc SNES for the residual F(w) with Dirichlet conditions bcs."""
+
+    def __init__(self, residual, w, bcs):
+        self.w, self.bcs = w, bcs
+        self.L = fem.form(residual)
+        self.a = fem.form(ufl.derivative(residual, w, ufl.TrialFunction(w.function_space)))
+
+    def F(self, snes, x, b):
+        x.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
+        x.copy(self.w.vector)
+        self.w.x.scatter_forward()
+        with b.localForm() as local:
+            local.set(0.0)
+        assemble_vector(b, self.L)
+        apply_lifting(b, [self.a], bcs=[self.bcs], x0=[x], scale=-1.0)
+        b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
+        set_bc(b, self.bcs, x, -1.0)
+
+    def J(self, snes, x, A, P):
+        A.zeroEntries()
+        assemble_matrix(A, self.a, bcs=self.bcs)
+        A.assemble()
+
+
+class TFMSolver:
+    """Coupled TFM on a planar 2D mesh in (x, z) with facet tags of meshes.tags."""
+
+    def __init__(self, mesh, facet_tags, params: TFMParams, newton_rtol=1e-9, newton_atol=1e-10,
+                 newton_max_it=25):
+        if mesh.topology.dim != 2:
+            raise ValueError(f"TFMSolver is planar 2D for now (mesh has dimension {mesh.topology.dim})")
+        if not isinstance(params.closures.granular_temperature, GranularTemperatureAlgebraic):
+            raise NotImplementedError("the coupled solver has only the algebraic granular temperature so far; "
+                                      "use Closures(granular_temperature=GranularTemperatureAlgebraic())")
+        self.mesh, self.facet_tags, self.params = mesh, facet_tags, params
+        self.W = mixed_space(mesh)
+        self.w, self.w_n = fem.Function(self.W), fem.Function(self.W)
+        self.theta = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="theta")
+        self.c = _constants(mesh, params)
+        self.t = 0.0
+        self.dt = params.time.dt
+        self._accepted_in_row = 0
+        self._inlet_value = None
+        self.bcs = self._dirichlet_conditions()
+        ds = ufl.Measure("ds", domain=mesh, subdomain_data=facet_tags)
+        self.ds = ds
+        residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), self.theta, self.c,
+                                    params.closures, ufl.dx(metadata={"quadrature_degree": QUADRATURE_DEGREE}),
+                                    ds(tags.OUTLET), ds) + self._wall_terms(ds)
+        self._problem = _NewtonProblem(residual, self.w, self.bcs)
+        self._snes = self._make_snes(newton_rtol, newton_atol, newton_max_it)
+        self._theta_expr = fem.Expression(self._algebraic_theta(), self.theta.function_space.element.interpolation_points())
+        self._alpha_dofs = self.W.sub(3).collapse()[1]
+
+    # ---- set-up -----------------------------------------------------------------------------
+    def _facets(self, tag):
+        return self.facet_tags.indices[self.facet_tags.values == tag]
+
+    def _dirichlet_conditions(self):
+        """Inlet gas velocity (ramped), gas no-slip walls, solids at rest on inlet (and walls if no-slip),
+        p = 0 on the outlet or at the highest vertex of a closed domain."""
+        fdim = self.mesh.topology.dim - 1
+        bcs = []
+        wall, inlet, outlet = self._facets(tags.WALL), self._facets(tags.INLET), self._facets(tags.OUTLET)
+        for sub, rest_facets in ((0, wall), (1, np.concatenate([wall, inlet]) if isinstance(
+                self.params.solids_wall, WallNoSlip) else inlet)):
+            V, _ = self.W.sub(sub).collapse()
+            zero = fem.Function(V)
+            dofs = fem.locate_dofs_topological((self.W.sub(sub), V), fdim, rest_facets)
+            bcs.append(fem.dirichletbc(zero, dofs, self.W.sub(sub)))
+        V, _ = self.W.sub(0).collapse()
+        self._inlet_value = fem.Function(V)
+        inlet_dofs = fem.locate_dofs_topological((self.W.sub(0), V), fdim, inlet)
+        wall_dofs = fem.locate_dofs_topological((self.W.sub(0), V), fdim, wall)
+        keep = ~np.isin(inlet_dofs[0], wall_dofs[0])
+        bcs.insert(0, fem.dirichletbc(self._inlet_value, [inlet_dofs[0][keep], inlet_dofs[1][keep]], self.W.sub(0)))
+        Q, _ = self.W.sub(2).collapse()
+        zero_p = fem.Function(Q)
+        if self.mesh.comm.allreduce(len(outlet), op=MPI.SUM) > 0:
+            p_dofs = fem.locate_dofs_topological((self.W.sub(2), Q), fdim, outlet)
+        else:
+            top = self.mesh.comm.allreduce(float(self.mesh.geometry.x[:, 1].max()), op=MPI.MAX)
+            p_dofs = fem.locate_dofs_geometrical((self.W.sub(2), Q), lambda x: np.isclose(x[1], top))
+            p_dofs = [p_dofs[0][:1], p_dofs[1][:1]]
+        bcs.append(fem.dirichletbc(zero_p, p_dofs, self.W.sub(2)))
+        return bcs
+
+    def _wall_terms(self, ds):
+        """Solids slip walls: penalty on u_s . n, and the Johnson-Jackson shear c_w u_slip . v (1987)."""
+        wall = self.params.solids_wall
+        if isinstance(wall, WallNoSlip):
+            return 0
+        _, u_s, _, alpha_s = ufl.split(self.w)
+        _, v_s, _, _ = ufl.TestFunctions(self.W)
+        _, u_sn, _, alpha_sn = ufl.split(self.w_n)
+        n = ufl.FacetNormal(self.mesh)
+        h = ufl.CellDiameter(self.mesh)
+        c = self.c
+        form = WALL_PENALTY * c.rho_s * h / c.dt * ufl.dot(u_s, n) * ufl.dot(v_s, n) * ds(tags.WALL)
+        if isinstance(wall, WallJohnsonJackson):
+            a = momentum_fraction(alpha_sn)
+            g0 = radial_distribution_lun(a, c.alpha_max)
+            c_w = wall_shear_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, wall.specularity)
+            tangential = u_s - ufl.dot(u_s, n) * n
+            form += c_w * ufl.dot(tangential, v_s) * ds(tags.WALL)
+        return form
+
+    def _make_snes(self, rtol, atol, max_it):
+        snes = PETSc.SNES().create(self.mesh.comm)
+        b = create_vector(self._problem.L)
+        A = create_matrix(self._problem.a)
+        snes.setFunction(self._problem.F, b)
+        snes.setJacobian(self._problem.J, A)
+        prefix = f"tfm_{id(self)}_"
+        snes.setOptionsPrefix(prefix)
+        opts = PETSc.Options()
+        opts[f"{prefix}snes_type"] = "newtonls"
+        opts[f"{prefix}snes_linesearch_type"] = "bt"
+        snes.setFromOptions()
+        snes.setTolerances(rtol=rtol, atol=atol, stol=1e-14, max_it=max_it)
+        ksp = snes.getKSP()
+        ksp.setType("preonly")
+        pc = ksp.getPC()
+        pc.setType("lu")
+        pc.setFactorSolverType("mumps")
+        snes.setErrorIfNotConverged(False)
+        self._b, self._A = b, A
+        return snes
+
+    def _algebraic_theta(self):
+        """Theta of tfm.closures.algebraic_temperature at the new state (drag exchange included)."""
+        u_g, u_s, _, alpha_s = ufl.split(self.w)
+        c = self.c
+        a = momentum_fraction(alpha_s)
+        g0 = radial_distribution_lun(a, c.alpha_max)
+        beta = exchange_coefficient(self.params.closures, c, alpha_s, u_g, u_s)
+        theta = algebraic_granular_temperature(a, c.rho_s, c.d, c.e, g0, strain_rate(u_s), beta)
+        return ufl.conditional(ufl.gt(alpha_s, THETA_ALPHA_MIN), ufl.min_value(theta, THETA_MAX), 0.0)
+
+    # ---- state ------------------------------------------------------------------------------
+    def sub_function(self, index, which="current"):
+        """A collapsed copy of component ``index`` (0 u_g, 1 u_s, 2 p, 3 alpha_s)."""
+        w = self.w if which == "current" else self.w_n
+        return w.sub(index).collapse()
+
+    def alpha_values(self):
+        """alpha_s per cell (DG0 dof values of the accepted state, owned and ghost)."""
+        return self.w_n.x.array[self._alpha_dofs]
+
+    def patch_bed(self, alpha_s=None, bed_height=None):
+        """alpha_s = initial_alpha_s in cells whose centre lies below bed_height (seed 001: 0.65 below
+        0.10 m), 0 above; both phases at rest, p = 0, Theta = 0."""
+        alpha_s = self.params.initial_alpha_s if alpha_s is None else alpha_s
+        bed_height = self.params.bed_height if bed_height is None else bed_height
+        self.w_n.x.array[:] = 0.0
+        Q, dofs = self.W.sub(3).collapse()
+        f = fem.Function(Q)
+        f.interpolate(lambda x: np.where(x[1] < bed_height, alpha_s, 0.0))
+        self.w_n.x.array[dofs] = f.x.array
+        self.w_n.x.scatter_forward()
+        self.w.x.array[:] = self.w_n.x.array
+        self.theta.x.array[:] = 0.0
+
+    def set_alpha(self, func):
+        """alpha_s = func(x) (a callable of the (3, n) coordinates, as Function.interpolate)."""
+        Q, dofs = self.W.sub(3).collapse()
+        f = fem.Function(Q)
+        f.interpolate(func)
+        self.w_n.x.array[dofs] = f.x.array
+        self.w.x.array[:] = self.w_n.x.array
+
+    def state_arrays(self):
+        """The solver state as plain arrays (checkpoint): local dofs of w_n and Theta, t and dt."""
+        return {"w": self.w_n.x.array.copy(), "theta": self.theta.x.array.copy(),
+                "t": np.array(self.t), "dt": np.array(self.dt)}
+
+    def load_state(self, arrays):
+        """Restore a state written by ``state_arrays`` (same mesh and partition)."""
+        w = np.asarray(arrays["w"])
+        if w.shape != self.w_n.x.array.shape:
+            raise ValueError(f"checkpoint has {w.shape[0]} dofs, this solver {self.w_n.x.array.shape[0]}")
+        self.w_n.x.array[:] = w
+        self.w.x.array[:] = w
+        self.theta.x.array[:] = arrays["theta"]
+        self.t, self.dt = float(arrays["t"]), float(arrays["dt"])
+
+    # ---- stepping ---------------------------------------------------------------------------
+    def _set_inlet(self, t):
+        self._inlet_value.x.array[1::2] = self.params.inlet.velocity_at(t)
+
+    def _newton(self):
+        """Solve F(w) = 0 from the old state; (converged, iterations, reason)."""
+        self.w.x.array[:] = self.w_n.x.array
+        set_bc(self.w.vector, self.bcs)
+        self.w.x.scatter_forward()
+        try:
+            self._snes.solve(None, self.w.vector)
+        except PETSc.Error as exc:  # a failed factorisation
+            return False, self._snes.getIterationNumber(), f"PETSc error {exc}"
+        self.w.x.scatter_forward()
+        reason = self._snes.getConvergedReason()
+        ksp_reason = self._snes.getKSP().getConvergedReason()
+        if reason <= 0:
+            return False, self._snes.getIterationNumber(), f"SNES reason {reason} (KSP reason {ksp_reason})"
+        return True, self._snes.getIterationNumber(), "converged"
+
+    def _bounds_violation(self):
+        """None if the trial state is finite and 0 <= alpha_s <= alpha_max (to BOUND_TOL), else why."""
+        comm = self.mesh.comm
+        finite = comm.allreduce(bool(np.all(np.isfinite(self.w.x.array))), op=MPI.LAND)
+        if not finite:
+            return "non-finite values"
+        a = self.w.x.array[self._alpha_dofs]
+        lo = comm.allreduce(float(a.min()), op=MPI.MIN)
+        hi = comm.allreduce(float(a.max()), op=MPI.MAX)
+        a_max = self.params.particles.alpha_max
+        if lo < -BOUND_TOL or hi > a_max + BOUND_TOL:
+            return f"alpha_s in [{lo:.3e}, {hi:.12f}] outside [0, {a_max}]"
+        return None
+
+    def step(self) -> StepReport:
+        """Advance one step of (at most) the current dt; cut dt and retry on failure (module docstring)."""
+        dt, cuts = self.dt, 0
+        while True:
+            self.c.dt.value = dt
+            self._set_inlet(self.t + dt)
+            ok, iterations, why = self._newton()
+            if ok:
+                violation = self._bounds_violation()
+                if violation is not None:
+                    ok, why = False, violation
+            if ok:
+                return self._accept(dt, iterations, cuts)
+            cuts += 1
+            self._accepted_in_row = 0
+            dt *= 0.5
+            if dt < self.params.time.dt_min:
+                self.w.x.array[:] = self.w_n.x.array
+                raise TFMStepError(f"TFM step from t = {self.t:.6g} s failed at dt = {2 * dt:.3g} s "
+                                   f"(floor dt_min = {self.params.time.dt_min:.3g} s): {why}. "
+                                   f"The state is that of t = {self.t:.6g} s.")
+
+    def _accept(self, dt, iterations, cuts):
+        self.t += dt
+        self.w_n.x.array[:] = self.w.x.array
+        self.theta.interpolate(self._theta_expr)
+        self._accepted_in_row += 1
+        self.dt = dt
+        if cuts == 0 and self._accepted_in_row >= GROW_AFTER and dt < self.params.time.dt:
+            self.dt = min(2.0 * dt, self.params.time.dt)
+            self._accepted_in_row = 0
+        return StepReport(self.t, dt, iterations, cuts)
+
