@@ -1,0 +1,271 @@
+"""Volume-averaged incompressible Navier-Stokes for the gas of CFD-DEM, by a fractional step.
+
+Equations (rho_g constant, u the interstitial gas velocity, eps the void fraction):
+
+    d eps/dt + div(eps u) = 0                                              (seed 003 Eq. 1)
+    rho eps (du/dt + u.grad u) = -c_p grad p + div(eps tau) - beta (u - u_s) + g_c rho g
+                                                                           (seed 003 Eq. 2; seed 000 Eq. 4)
+    tau = mu (grad u + grad u^T) - 2/3 mu (div u) I                         (seed 000 Eq. 5, lambda = 0)
+
+written in non-conservative form with the continuity equation. Model A (Zhou et al., J. Fluid
+Mech. 661 (2010) 482, set II): c_p = g_c = eps. Model B (set I): c_p = 1 and g_c = 1 (the gas
+weight eps rho g plus the reaction (1 - eps) rho g of the buoyancy the particles receive), with
+beta already divided by eps (coupling.momentum_exchange). beta (DG0, kg/m3/s) and beta u_s
+(DG0 vector) are the cell sums of the particles' drag coefficients (semi-implicit drag: beta u
+in the matrix, beta u_s explicit).
+
+Fractional step (incremental pressure correction, IPCS), with A = rho eps/dt + beta:
+1. predictor u*: the momentum equation with p^n, convection linearised on u^n, SUPG on P1/P2;
+2. pressure increment phi: div(eps c_p/A grad phi) = div(eps u*) + (eps^{n+1} - eps^n)/dt,
+   phi = 0 at the outlet, d phi/dn = 0 elsewhere; div(eps u*) is integrated by parts so that a
+   DG0 void fraction is allowed;
+3. correction: A u^{n+1} = A u* - c_p grad phi (L2 projection), p^{n+1} = p^n + phi.
+Including beta in A keeps the projection consistent in dense beds where beta dt/(rho eps) >> 1.
+
+Boundaries (meshes.tags): INLET u = -U(t) n (U ramped linearly), OUTLET p = 0 with backflow
+stabilisation, WALL no-slip or slip (penalty on u.n). 2D planar meshes (x-z).
+"""
+from __future__ import annotations
+
+import numpy as np
+import ufl
+from dolfinx import fem, mesh as dmesh
+from dolfinx.fem.petsc import (apply_lifting, assemble_matrix, assemble_vector, create_matrix,
+                               create_vector, set_bc)
+from mpi4py import MPI
+from petsc4py import PETSc
+
+from coupling.params import GasParams
+from meshes.tags import INLET, OUTLET, WALL
+
+
+def _lu_solver(comm, A):
+    """A direct solver (MUMPS) for the small 2D systems of the fractional step."""
+    ksp = PETSc.KSP().create(comm)
+    ksp.setOperators(A)
+    ksp.setType("preonly")
+    pc = ksp.getPC()
+    pc.setType("lu")
+    pc.setFactorSolverType("mumps")
+    return ksp
+
+
+class _Linear:
+    """One linear step: bilinear and linear forms compiled once, matrix reassembled each call."""
+
+    def __init__(self, a, L, bcs, target):
+        self.a, self.L, self.bcs, self.target = fem.form(a), fem.form(L), bcs, target
+        self.A = create_matrix(self.a)
+        self.b = create_vector(self.L)
+        self.ksp = _lu_solver(target.function_space.mesh.comm, self.A)
+
+    def solve(self):
+        """Assemble A and b (with Dirichlet lifting) and solve into ``target``."""
+        self.A.zeroEntries()
+        assemble_matrix(self.A, self.a, bcs=self.bcs)
+        self.A.assemble()
+        with self.b.localForm() as loc:
+            loc.set(0.0)
+        assemble_vector(self.b, self.L)
+        apply_lifting(self.b, [self.a], [self.bcs])
+        self.b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
+        set_bc(self.b, self.bcs)
+        self.ksp.solve(self.b, self.target.vector)
+        self.target.x.scatter_forward()
+
+
+def inlet_normal(msh, facet_tags):
+    """Mean outward unit normal of the INLET facets (the jet enters along its opposite)."""
+    ds = ufl.Measure("ds", domain=msh, subdomain_data=facet_tags)
+    n = ufl.FacetNormal(msh)
+    comps = [msh.comm.allreduce(fem.assemble_scalar(fem.form(n[i] * ds(INLET)))) for i in range(2)]
+    vec = np.array(comps)
+    norm = np.linalg.norm(vec)
+    if norm == 0.0:
+        raise ValueError("gas: the mesh has no INLET facets (meshes.tags.INLET)")
+    return vec / norm
+
+
+def outlet_height(msh, facet_tags):
+    """Largest z (mesh coordinate 1) of the OUTLET facets' vertices."""
+    facets = facet_tags.indices[facet_tags.values == OUTLET]
+    if facets.size == 0:
+        raise ValueError("gas: the mesh has no OUTLET facets (meshes.tags.OUTLET)")
+    msh.topology.create_connectivity(1, 0)
+    verts = dmesh.compute_incident_entities(msh, facets, 1, 0)
+    return float(msh.comm.allreduce(msh.geometry.x[verts, 1].max(), op=MPI.MAX))
+
+
+class VansGas:
+    """The gas of CFD-DEM on a 2D mesh with facet tags INLET, OUTLET, WALL.
+
+    Fields (dolfinx Functions): u (velocity), p (pressure), eps / eps_n (void fraction, new and
+    previous, in ``eps_space``: DG0 for raw centre counts or CG1 for the smoothed field), beta
+    (DG0 drag coefficient) and beta_us (DG0 vector, beta times the particle velocity).
+    ``step()`` advances one step of ``dt``; ``set_void_fraction`` and ``set_drag`` feed it.
+    """
+
+    def __init__(self, msh, facet_tags, params: GasParams, eps_space=None):
+        if msh.geometry.dim != 2:
+            raise ValueError(f"gas: VansGas needs a 2D planar mesh, got geometric dimension {msh.geometry.dim}")
+        self.mesh, self.params = msh, params
+        self.V = fem.VectorFunctionSpace(msh, ("CG", params.degree))
+        self.Q = fem.FunctionSpace(msh, ("CG", 1))
+        self.E = eps_space if eps_space is not None else fem.FunctionSpace(msh, ("CG", 1))
+        self.D0 = fem.FunctionSpace(msh, ("DG", 0))
+        self.D0v = fem.VectorFunctionSpace(msh, ("DG", 0))
+        self._functions()
+        self._constants()
+        self.n_in = inlet_normal(msh, facet_tags)
+        self.z_out = outlet_height(msh, facet_tags)
+        self._boundary_conditions(facet_tags)
+        self._forms(facet_tags)
+        self._cfl_expr = fem.Expression(ufl.sqrt(ufl.dot(self.u, self.u)) * self.dt / ufl.CellDiameter(msh),
+                                        self.D0.element.interpolation_points())
+        self._cfl = fem.Function(self.D0)
+        self.time, self.steps, self.last_cfl = 0.0, 0, 0.0
+        self.set_hydrostatic_pressure()
+
+    # ------------------------------------------------------------------ setup
+    def _functions(self):
+        V, Q, E, D0, D0v = self.V, self.Q, self.E, self.D0, self.D0v
+        self.u, self.u_n, self.u_star = fem.Function(V, name="u_g"), fem.Function(V), fem.Function(V)
+        self.p, self.phi = fem.Function(Q, name="p"), fem.Function(Q)
+        self.eps, self.eps_n = fem.Function(E, name="eps"), fem.Function(E)
+        self.eps.x.array[:] = 1.0
+        self.eps_n.x.array[:] = 1.0
+        self.beta = fem.Function(D0, name="beta")
+        self.beta_us = fem.Function(D0v, name="beta_us")
+
+    def _constants(self):
+        prm, msh = self.params, self.mesh
+        self.dt = fem.Constant(msh, PETSc.ScalarType(prm.dt))
+        self.rho = fem.Constant(msh, PETSc.ScalarType(prm.rho_g))
+        self.mu = fem.Constant(msh, PETSc.ScalarType(prm.mu_g))
+        self.g = fem.Constant(msh, np.array([0.0, -prm.gravity], dtype=PETSc.ScalarType))
+        self.u_in = fem.Constant(msh, np.zeros(2, dtype=PETSc.ScalarType))
+
+    def _boundary_conditions(self, facet_tags):
+        fdim = self.mesh.topology.dim - 1
+        def dofs(space, tag):
+            return fem.locate_dofs_topological(space, fdim, facet_tags.indices[facet_tags.values == tag])
+        # the inlet comes last so that it wins on the inlet's corner nodes: the inflow is then
+        # U times the inlet width exactly, even for an inlet one P1 cell wide
+        self.bcs_u = []
+        if self.params.wall == "no-slip":
+            self.bcs_u.append(fem.dirichletbc(np.zeros(2, dtype=PETSc.ScalarType), dofs(self.V, WALL), self.V))
+        self.bcs_u.append(fem.dirichletbc(self.u_in, dofs(self.V, INLET), self.V))
+        self.bcs_p = [fem.dirichletbc(PETSc.ScalarType(0.0), dofs(self.Q, OUTLET), self.Q)]
+
+    def _coefficients(self):
+        """c_p and g_c of the module docstring: eps (model A) or 1 (model B)."""
+        if self.params.model == "A":
+            return self.eps, self.eps
+        return 1.0, 1.0
+
+    def _forms(self, facet_tags):
+        msh, prm = self.mesh, self.params
+        u, v = ufl.TrialFunction(self.V), ufl.TestFunction(self.V)
+        phi, q = ufl.TrialFunction(self.Q), ufl.TestFunction(self.Q)
+        eps, eps_n, u_n, dt, rho, mu = self.eps, self.eps_n, self.u_n, self.dt, self.rho, self.mu
+        beta, beta_us, g = self.beta, self.beta_us, self.g
+        c_p, g_c = self._coefficients()
+        n, h = ufl.FacetNormal(msh), ufl.CellDiameter(msh)
+        ds = ufl.Measure("ds", domain=msh, subdomain_data=facet_tags)
+        dx = ufl.dx(metadata={"quadrature_degree": 2 * prm.degree + 1})
+
+        def tau(w):
+            return mu * (ufl.grad(w) + ufl.grad(w).T) - 2.0 / 3.0 * mu * ufl.div(w) * ufl.Identity(2)
+
+        # 1. predictor: residual R(u) of the momentum equation with p^n
+        residual = (rho * eps * ((u - u_n) / dt + ufl.dot(ufl.grad(u), u_n)) + beta * u - beta_us
+                    + c_p * ufl.grad(self.p) - g_c * rho * g)
+        F = (ufl.inner(rho * eps * ((u - u_n) / dt + ufl.dot(ufl.grad(u), u_n)), v) * dx
+             + ufl.inner(eps * tau(u), ufl.grad(v)) * dx
+             + ufl.inner(beta * u - beta_us, v) * dx
+             + ufl.inner(c_p * ufl.grad(self.p) - g_c * rho * g, v) * dx)
+        un_out = ufl.dot(u_n, n)
+        F += 0.5 * rho * eps * (abs(un_out) - un_out) * ufl.inner(u, v) * ds(OUTLET)   # backflow
+        if prm.supg:
+            nu = mu / rho
+            speed = ufl.sqrt(ufl.dot(u_n, u_n))
+            tau_s = 1.0 / ufl.sqrt((2.0 / dt) ** 2 + (2.0 * speed / h) ** 2 + (4.0 * nu / h ** 2) ** 2
+                                   + (beta / (rho * eps)) ** 2)
+            F += tau_s * ufl.inner(residual, ufl.dot(ufl.grad(v), u_n)) * dx
+        if prm.wall == "slip":
+            F += prm.wall_penalty * mu * eps / h * ufl.dot(u, n) * ufl.dot(v, n) * ds(WALL)
+        self.predictor = _Linear(ufl.lhs(F), ufl.rhs(F), self.bcs_u, self.u_star)
+
+        # 2. pressure increment
+        A_coef = rho * eps / dt + beta
+        a_p = eps * c_p / A_coef * ufl.inner(ufl.grad(phi), ufl.grad(q)) * ufl.dx
+        L_p = (ufl.inner(eps * self.u_star, ufl.grad(q)) * ufl.dx
+               - eps * ufl.dot(self.u_star, n) * q * ds(INLET)
+               - (eps - eps_n) / dt * q * ufl.dx)
+        self.pressure = _Linear(a_p, L_p, self.bcs_p, self.phi)
+
+        # 3. velocity correction
+        a_c = A_coef * ufl.inner(u, v) * dx
+        L_c = A_coef * ufl.inner(self.u_star, v) * dx - c_p * ufl.inner(ufl.grad(self.phi), v) * dx
+        self.correction = _Linear(a_c, L_c, [], self.u)
+
+    # ------------------------------------------------------------------ inputs
+    def set_hydrostatic_pressure(self):
+        """p = rho g (z_out - z): the rest state, so that the first steps carry no pressure wave."""
+        rho_g, grav, z_out = self.params.rho_g, self.params.gravity, self.z_out
+        self.p.interpolate(lambda x: rho_g * grav * (z_out - x[1]))
+
+    def set_void_fraction(self, values, first=False):
+        """New void fraction (dofs of eps_space); the old one becomes eps_n (both when ``first``)."""
+        if first:
+            self.eps_n.x.array[:] = values
+        else:
+            self.eps_n.x.array[:] = self.eps.x.array
+        self.eps.x.array[:] = values
+
+    def set_drag(self, beta_cell, beta_us_cell):
+        """Cell drag coefficient (n_cells,) kg/m3/s and beta u_s (n_cells, 2) N/m3."""
+        self.beta.x.array[:] = beta_cell
+        self.beta_us.x.array[:] = np.asarray(beta_us_cell).reshape(-1)
+
+    def inlet_speed(self, t):
+        """U(t) = U min(1, t / ramp_time) (linear ramp)."""
+        prm = self.params
+        if prm.ramp_time <= 0.0:
+            return prm.inlet_velocity
+        return prm.inlet_velocity * min(1.0, t / prm.ramp_time)
+
+    # ------------------------------------------------------------------ the step
+    def cfl(self):
+        """max over cells of |u| dt / h."""
+        self._cfl.interpolate(self._cfl_expr)
+        return float(self.mesh.comm.allreduce(np.max(np.abs(self._cfl.x.array), initial=0.0), op=MPI.MAX))
+
+    def step(self, report_every=0):
+        """Advance one step of dt (adapted to the CFL target first when adaptive); returns the CFL."""
+        prm = self.params
+        if prm.adaptive and self.steps > 0:
+            c = max(self.last_cfl, 1e-12)
+            dt = float(np.clip(float(self.dt.value) * min(prm.cfl_target / c, 1.2), prm.dt_min, prm.dt_max))
+            self.dt.value = dt
+        t_new = self.time + float(self.dt.value)
+        self.u_in.value[:] = -self.inlet_speed(t_new) * self.n_in
+        self.u_n.x.array[:] = self.u.x.array
+        self.predictor.solve()
+        self.pressure.solve()
+        self.correction.solve()
+        self.p.x.array[:] += self.phi.x.array
+        self.time, self.steps = t_new, self.steps + 1
+        self.last_cfl = self.cfl()
+        if not np.all(np.isfinite(self.u.x.array)):
+            raise FloatingPointError(f"gas: non-finite velocity at step {self.steps} (t = {self.time:.6g} s, "
+                                     f"CFL {self.last_cfl:.3g})")
+        if report_every and self.steps % report_every == 0:
+            print(f"gas step {self.steps}: t = {self.time:.5g} s, dt = {float(self.dt.value):.3g} s, "
+                  f"CFL = {self.last_cfl:.3g}, max|u| = {self.max_speed():.4g} m/s", flush=True)
+        return self.last_cfl
+
+    def max_speed(self):
+        """Largest nodal gas speed (m/s)."""
+        uu = self.u.x.array.reshape(-1, 2)
+        return float(np.sqrt((uu ** 2).sum(axis=1)).max())

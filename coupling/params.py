@@ -1,0 +1,136 @@
+"""Typed, validated parameters of the CFD-DEM gas solver and coupling (SI units throughout).
+
+Frozen dataclasses that check themselves; a bad value raises ``ValueError`` naming the field.
+Engines take these, never files (``studies/`` turns scene keys into them).
+
+Coordinates: the gas lives on a 2D planar x-z mesh (mesh coordinate 0 = x, 1 = z, gravity along
+-z); particles are 3D (x, y, z) with y across the depth of the pseudo-2D bed.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+MODELS = ("A", "B")
+WALLS = ("no-slip", "slip")
+VOID_METHODS = ("centres", "smoothed")
+
+
+def _fail(obj, name, rule, value=None):
+    shown = "" if value is None else f" (got {value!r})"
+    raise ValueError(f"{type(obj).__name__}.{name} {rule}{shown}")
+
+
+def _positive(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            _fail(obj, name, "must be a finite number > 0", value)
+
+
+def _non_negative(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+            _fail(obj, name, "must be a finite number >= 0", value)
+
+
+def _one_of(obj, name, choices):
+    if getattr(obj, name) not in choices:
+        _fail(obj, name, f"must be one of {choices}", getattr(obj, name))
+
+
+@dataclass(frozen=True)
+class GasParams:
+    """Gas of the volume-averaged Navier-Stokes solver (coupling.gas_vans).
+
+    rho_g kg/m3, mu_g Pa s; model "A" (pressure in both phases, -eps grad p) or "B" (-grad p in
+    the gas only), Zhou et al., J. Fluid Mech. 661 (2010) 482; inlet_velocity m/s (interstitial,
+    normal to the inlet, into the domain) reached by a linear ramp over ramp_time s (0: at once);
+    wall "no-slip" or "slip" (u.n = 0 by a penalty); depth m of the pseudo-2D bed (enters only
+    the cell volumes of the void fraction); gravity m/s2 along -z; dt s the gas step, adapted to
+    cfl_target between dt_min and dt_max when adaptive; degree 2 (P2-P1 Taylor-Hood) or 1 (P1-P1,
+    stabilised by the splitting); supg: residual-based streamline upwinding of the predictor.
+    """
+    rho_g: float = 1.225
+    mu_g: float = 1.7894e-5
+    model: str = "A"
+    inlet_velocity: float = 1.0
+    ramp_time: float = 0.0
+    wall: str = "no-slip"
+    depth: float = 0.015
+    gravity: float = 9.81
+    dt: float = 1e-4
+    adaptive: bool = False
+    cfl_target: float = 0.5
+    dt_min: float = 1e-6
+    dt_max: float = 1e-3
+    degree: int = 2
+    supg: bool = True
+    wall_penalty: float = 1e3
+
+    def __post_init__(self):
+        _positive(self, "rho_g", "mu_g", "depth", "dt", "cfl_target", "dt_min", "dt_max", "wall_penalty")
+        _non_negative(self, "ramp_time", "gravity")
+        if not (isinstance(self.inlet_velocity, (int, float)) and math.isfinite(self.inlet_velocity)):
+            _fail(self, "inlet_velocity", "must be a finite number", self.inlet_velocity)
+        _one_of(self, "model", MODELS)
+        _one_of(self, "wall", WALLS)
+        if self.degree not in (1, 2):
+            _fail(self, "degree", "must be 1 (P1-P1) or 2 (P2-P1)", self.degree)
+        if self.dt_min > self.dt_max:
+            _fail(self, "dt_min", "must be <= dt_max", self.dt_min)
+
+
+@dataclass(frozen=True)
+class VoidFractionParams:
+    """Particle-to-mesh void fraction (coupling.void_fraction, coupling.helmholtz_filter).
+
+    method "centres" (raw, DG0) or "smoothed" (Helmholtz filter of the raw field, CG1, length
+    filter_length m, about 2-3 d_p); the field passed to the gas is clipped to [clip_min, 1].
+    """
+    method: str = "smoothed"
+    filter_length: float = 5e-3
+    clip_min: float = 0.3
+
+    def __post_init__(self):
+        _one_of(self, "method", VOID_METHODS)
+        _positive(self, "filter_length")
+        if not (0.0 < self.clip_min < 1.0):
+            _fail(self, "clip_min", "must lie in (0, 1)", self.clip_min)
+
+
+@dataclass(frozen=True)
+class InterphaseFlags:
+    """Which particle-side gas forces are built (coupling.interphase_forces); off = not compiled.
+
+    pressure_gradient: -V_p grad p (model A); buoyancy: -rho_g V_p g (model B); saffman
+    (lift-saffman), magnus (magnus), rotational_drag (rotational-drag, seed 001 Eqs. 6-8).
+    """
+    pressure_gradient: bool = True
+    buoyancy: bool = False
+    saffman: bool = False
+    magnus: bool = False
+    rotational_drag: bool = False
+
+    @classmethod
+    def for_model(cls, model: str, **effects) -> "InterphaseFlags":
+        """Model A carries the pressure-gradient force, model B buoyancy (Zhou et al. 2010)."""
+        return cls(pressure_gradient=(model == "A"), buoyancy=(model == "B"), **effects)
+
+
+@dataclass(frozen=True)
+class CouplingParams:
+    """The CFD-DEM loop (coupling.cfd_dem_loop): drag effect name (coupling.drag.DRAG_LAWS),
+    DEM sub-steps per gas step (the DEM step is gas dt / substeps), gas, void fraction, forces."""
+    drag: str = "drag-gidaspow"
+    substeps: int = 10
+    gas: GasParams = GasParams()
+    void_fraction: VoidFractionParams = VoidFractionParams()
+    forces: InterphaseFlags = InterphaseFlags()
+
+    def __post_init__(self):
+        from coupling.drag import DRAG_LAWS
+        _one_of(self, "drag", tuple(DRAG_LAWS))
+        if not (isinstance(self.substeps, int) and self.substeps >= 1):
+            _fail(self, "substeps", "must be an integer >= 1", self.substeps)

@@ -1,0 +1,31 @@
+"""The VANS gas solver alone: an 85 m/s jet through a narrow inlet stays finite (CFL printed)."""
+import numpy as np
+
+from coupling.gas_vans import VansGas
+from coupling.params import GasParams
+from meshes import MeshSpec, SlotGeometry, build_mesh
+
+
+def test_jet_85_m_per_s_narrow_inlet_stays_finite(capsys):
+    bundle = build_mesh(SlotGeometry(width=0.05, height=0.12, depth=0.02, inlet_width=0.002, base="flat"),
+                        MeshSpec(cell_size=0.006, inlet_cell_size=0.001, refine_distance=0.02))
+    gas = VansGas(bundle.mesh, bundle.facet_tags,
+                  GasParams(inlet_velocity=85.0, ramp_time=0.002, dt=2e-5, adaptive=True, cfl_target=0.8,
+                            dt_max=1e-4, depth=0.02))
+    for _ in range(300):
+        gas.step(report_every=100)
+    assert np.all(np.isfinite(gas.u.x.array)) and np.all(np.isfinite(gas.p.x.array))
+    assert gas.time > 0.003 and 0.5 * 85.0 < gas.max_speed() < 3 * 85.0
+    assert "CFL" in capsys.readouterr().out
+
+
+def test_model_b_rest_state_is_hydrostatic():
+    from coupling_meshes import tagged_rectangle
+    msh, ft = tagged_rectangle(0.02, 0.05, 4, 10)
+    gas = VansGas(msh, ft, GasParams(model="B", inlet_velocity=0.0, dt=1e-3, depth=0.01))
+    gas.set_void_fraction(np.full(gas.eps.x.array.size, 0.5), first=True)
+    for _ in range(5):
+        gas.step()
+    assert gas.max_speed() < 1e-8
+    # model B carries the full hydrostatic column rho g H
+    assert abs(gas.p.x.array.max() - 1.225 * 9.81 * 0.05) < 1e-6
