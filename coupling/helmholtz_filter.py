@@ -9,7 +9,6 @@ kernel has width about L (the Green's function decays as exp(-r/L)), so L of 2-3
 particle over cells as small as one diameter (DESIGN.md; as Lethe and CFDEM smooth their void
 fraction). The matrix is assembled and factorised once; each call assembles one vector.
 """
-import numpy as np
 import ufl
 from dolfinx import fem
 from dolfinx.fem.petsc import assemble_matrix, assemble_vector, create_vector
