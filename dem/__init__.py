@@ -1,1 +1,21 @@
-"""dem"""
+"""dem: numba soft-sphere DEM. Arrays in, arrays out; imports only numpy, numba and meshio.
+
+Public API (one idea per module):
+  dem.params            Material, LinearSpringDashpot, GranularHooke, HertzMindlin, CoulombFriction,
+                        FrictionDSHF, RollingFriction, LiquidBridge, Walls, DEMConfig
+  dem.walls             plane, box_planes, extrude_segments, mesh_triangles, inlet_cover, make_walls,
+                        polygon_contains, distance_to_walls
+  dem.engine            Simulation(config, x, v=None, w=None).run(nsteps, checkpoint_every, checkpoint_path)
+  dem.timestep          critical_time_step(config) -> TimeStepInfo, check_time_step(config)
+  dem.insertion         insert_random(radii, lo, hi, walls=None, inside=None, seed=0, gap=0.0)
+  dem.settle            settle(sim, ke_per_particle=5e-12, ...), bed_height, packing_fraction,
+                        settle_slot_bed(...) -> SettleResult
+  dem.checkpoint        save_checkpoint(path, sim), load_checkpoint(path), restart(config, path)
+  dem.snapshot          write_particles_vtk(path, x, radius, v, w=None), write_snapshot(path, sim)
+  dem.verification      CASES: name -> function(**overrides) -> [record]
+  dem.errors            OverlapError, NonFiniteError, EscapedParticleError, TimeStepError
+Kernels: dem.kernel_template (force kernel source), dem.kernel_factory (per-configuration build),
+dem.integrator (velocity Verlet), dem.neighbour_cells (cell + Verlet lists), contact/friction/
+cohesion law functions in dem.contact_linear, dem.contact_hertz, dem.friction_coulomb,
+dem.friction_dshf, dem.rolling_friction, dem.cohesion_liquid_bridge, dem.geometry.
+"""

@@ -70,3 +70,39 @@ def cmd_demo(args):
     paths = mesh_scene(scene, out / "mesh")
     progress.step(3, total, "engines: TFM and CFD-DEM have not landed yet; the demo stops after the mesh")
     print(f"demo done: mesh picture {paths['png']}", file=sys.stderr)
+
+
+def cmd_settle(args):
+    scene = load_scene(args.scene, args.overrides, models=["dem"])
+    out = _refuse_existing_file(args.out)
+    from .dem_bed import settle_scene
+    bed = settle_scene(scene, out, seed=args.seed, resume=args.resume, log=lambda m: print(m, file=sys.stderr))
+    print(f"settled {bed.particles} particles: bed height {bed.bed_height * 1e3:.1f} mm, packing fraction "
+          f"{bed.packing_fraction:.3f} (between {bed.packing_window[0] * 1e3:.1f} and "
+          f"{bed.packing_window[1] * 1e3:.1f} mm), {bed.steps} steps = {bed.simulated_s:.3f} s simulated in "
+          f"{bed.wall_s:.1f} s wall; settled: {bed.settled}")
+    print(f"wrote {out / 'settled.npz'}, {out / 'particles.vtu'}, {out / 'settle.json'}")
+
+
+def cmd_verify(args):
+    from . import verify
+    cases = verify.select(args.cases, verify.suites())
+    if args.list:
+        print(verify.listing(cases))
+        return 0
+    verify.check_keywords(cases, args.overrides)
+    records = verify.run_cases(cases, args.overrides)
+    print(verify.to_json(records) if args.json else verify.table(records))
+    return 0 if verify.all_within_tolerance(records) else 1
+
+
+def cmd_bench(args):
+    import importlib.util
+    path = pathlib.Path(__file__).resolve().parents[1] / "benchmarks" / "dem_throughput.py"
+    if not path.exists():
+        raise NotAvailable(f"the benchmarks are not installed beside the package ({path}); run from a checkout")
+    spec = importlib.util.spec_from_file_location("dem_throughput", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    argv = ["--sizes", *map(str, args.sizes), "--steps", str(args.steps)] + ([] if args.no_peer else ["--liggghts"])
+    return bench.main(argv)

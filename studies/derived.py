@@ -99,16 +99,16 @@ def derived_quantities(scene):
     rows.append(Derived("inlet cell size", spec.inlet_cell_size, "m",
                         f"inlet {inlet_size(scene)} m / inlet_cells {scene.numerics.inlet_cells}"))
     rows.append(Derived("estimated cells", estimate_cells(geometry_of(scene), spec), "-", f"{spec.kind} mesh"))
-    rows.extend(dem_step_rows(scene, mp))
+    rows.extend(dem_step_rows(scene))
     return rows
 
 
-def dem_step_rows(scene, mass):
+def dem_step_rows(scene):
     """DEM contact time and the step as a fraction of it (empty when no DEM contact law is chosen)."""
-    from .dem_params import contact_time_of  # the DEM layer's formula, one place
-    found = contact_time_of(scene, mass)
-    if found is None:
+    from .dem_params import time_step_info  # the DEM layer's formula, one place
+    info = time_step_info(scene)
+    if info is None:
         return []
-    t_c, what = found
-    return [Derived(what, t_c, "s", ""),
-            Derived("DEM step / " + what, scene.numerics.dt_dem / t_c, "-", f"dt_dem {scene.numerics.dt_dem} s")]
+    return [Derived(info.kind, info.critical, "s", "two equal particles"),
+            Derived("DEM step / " + info.kind, info.fraction, "-",
+                    f"dt_dem {scene.numerics.dt_dem} s; accepted up to {info.max_fraction:g}")]

@@ -49,3 +49,9 @@ def _check_numerics(scene, models):
                          scene.average_end)
     if "dem" in models and n.dt_dem > n.dt_gas:
         raise SceneError("numerics.dt_dem", f"must not exceed numerics.dt_gas ({n.dt_gas} s)", n.dt_dem)
+    if "dem" in models:
+        from .dem_params import time_step_info
+        info = time_step_info(scene)
+        if info is not None and info.fraction > info.max_fraction:
+            raise SceneError("numerics.dt_dem", f"must be <= {info.max_fraction:g} of the DEM {info.kind} "
+                             f"{info.critical:.4g} s, i.e. <= {info.max_fraction * info.critical:.4g} s", n.dt_dem)

@@ -48,3 +48,16 @@ def test_committed_docs_match_the_code():
     docs = pathlib.Path(__file__).resolve().parents[2] / "docs"
     assert (docs / "scene-keys.md").read_text() == scene_keys_md()
     assert (docs / "effects.md").read_text() == effects_md()
+
+
+def test_check_reports_dem_contact_time(capsys):
+    """Hand computation, seed 001 Eqs. 14-16: m = 2380 pi (2.03e-3)^3/6 = 1.0425e-5 kg, m12 = m/2,
+    t_coll = sqrt(pi^2 + ln^2 0.9) sqrt(m12/1000) = 2.2694e-4 s; dt 2.5e-5 s is 0.1102 of it."""
+    assert main(["check", "zhao2008-slot"]) == 0
+    out = capsys.readouterr().out
+    tc = float(next(l for l in out.splitlines() if "#   contact duration" in l).split()[3])
+    frac = float(next(l for l in out.splitlines() if "DEM step / contact duration" in l).split()[6])
+    import math
+    m = 2380 * math.pi * 2.03e-3 ** 3 / 6
+    expected = math.sqrt(math.pi ** 2 + math.log(0.9) ** 2) * math.sqrt(m / 2 / 1000.0)
+    assert tc == pytest.approx(expected, rel=1e-4) and frac == pytest.approx(2.5e-5 / expected, rel=1e-4)

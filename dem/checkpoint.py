@@ -1,0 +1,53 @@
+"""Save and load a run (state + contact history) as .npz, atomically (temp name + os.replace)."""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from dem.state import ParticleState
+
+_HISTORY = ("nbr", "nn", "hist", "bridge", "wnbr", "wnn", "whist", "phist", "xref", "builds", "f", "tq")
+
+
+def save_checkpoint(path, sim) -> Path:
+    """Write sim's state and contact history to path (.npz). A crash mid-write leaves the previous
+    file intact: data go to a temporary file in the same directory, then os.replace."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    st = sim.state()
+    arrays = dict(x=st.x, v=st.v, w=st.w, radius=st.radius, mass=st.mass, ids=st.ids,
+                  time=np.float64(st.time), step=np.int64(st.step), removed=np.int64(st.removed),
+                  removed_ids=np.asarray(getattr(sim, "removed_ids", []), dtype=np.int64))
+    arrays.update({"h_" + k: v for k, v in sim.history().items()})
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp.npz")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **arrays)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def load_checkpoint(path) -> tuple[ParticleState, dict]:
+    """(state, history) from a checkpoint written by save_checkpoint."""
+    with np.load(Path(path)) as data:
+        st = ParticleState(x=data["x"], v=data["v"], w=data["w"], radius=data["radius"], mass=data["mass"],
+                           ids=data["ids"], time=float(data["time"]), step=int(data["step"]),
+                           removed=int(data["removed"]))
+        hist = {k: np.ascontiguousarray(data["h_" + k]) for k in _HISTORY}
+    return st, hist
+
+
+def restart(config, path):
+    """A Simulation continuing from the checkpoint at path (same config)."""
+    from dem.engine import Simulation
+    st, hist = load_checkpoint(path)
+    return Simulation.from_state(config, st, history=hist)

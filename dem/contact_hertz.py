@@ -1,0 +1,101 @@
+"""Hertz-Mindlin law as a kernel function, with the Tsuji-form damping calibrated to restitution.
+
+Seed 002 Table 1: F_n = (4/3) E* sqrt(R*) delta^(3/2) + eta_n delta^(1/4) v_n and
+F_t = -(16/3) G_eff sqrt(R_eff delta) delta_t. We use the Mindlin no-slip stiffness in its usual
+(LIGGGHTS/Di Renzo and Di Maio 2004) form S_t = 8 G* sqrt(R* delta) with 1/G* = sum 2(2-nu)(1+nu)/E;
+the seed's 16/3 G_eff is the same law with G_eff defined differently (the seed does not define it).
+Damping (Tsuji et al. 1992; LIGGGHTS hertz): gamma_n = c sqrt(m* S_n), S_n = 2 E* sqrt(R* delta),
+gamma_t = c sqrt(m* S_t), S_t = 8 G* sqrt(R* delta).
+"""
+import math
+from functools import lru_cache
+
+from numba import njit
+
+from dem._jit import FASTMATH
+
+
+@njit(cache=True, fastmath=FASTMATH)
+def hertz_normal(delta, vn, m_star, r_star, e_star, g_star, c):
+    """Returns (fn, k_t, gamma_t): fn = (4/3) E* sqrt(R* delta) delta + c sqrt(m* S_n) vn,
+    S_n = 2 E* sqrt(R* delta); k_t = S_t = 8 G* sqrt(R* delta); gamma_t = c sqrt(m* S_t)."""
+    a = math.sqrt(r_star * delta)          # contact radius
+    s_n = 2.0 * e_star * a
+    s_t = 8.0 * g_star * a
+    fn = (4.0 / 3.0) * e_star * a * delta + c * math.sqrt(m_star * s_n) * vn
+    return fn, s_t, c * math.sqrt(m_star * s_t)
+
+
+def liggghts_damping_coefficient(e: float) -> float:
+    """LIGGGHTS hertz: c = -2 sqrt(5/6) beta, beta = ln e / sqrt(ln^2 e + pi^2)."""
+    if e >= 1.0:
+        return 0.0
+    ln = math.log(e)
+    return -2.0 * math.sqrt(5.0 / 6.0) * ln / math.sqrt(ln ** 2 + math.pi ** 2)
+
+
+@njit(cache=True)
+def _dimensionless_restitution(alpha):
+    """Restitution of u'' = -u^(3/2) - alpha u^(1/4) u', u(0) = 0, u'(0) = 1 (RK4).
+
+    This is the Hertz-Tsuji collision in units delta0, T chosen so that the impact speed is 1;
+    the damping of gamma_n = c sqrt(m* S_n) enters as alpha = c sqrt(3/2). The result does not
+    depend on impact speed, masses or moduli."""
+    h = 2e-4
+    u, p = 0.0, 1.0
+    t = 0.0
+    while t < 50.0:
+        k1u = p
+        k1p = -max(u, 0.0) ** 1.5 - alpha * max(u, 0.0) ** 0.25 * p
+        u2, p2 = u + 0.5 * h * k1u, p + 0.5 * h * k1p
+        k2u = p2
+        k2p = -max(u2, 0.0) ** 1.5 - alpha * max(u2, 0.0) ** 0.25 * p2
+        u3, p3 = u + 0.5 * h * k2u, p + 0.5 * h * k2p
+        k3u = p3
+        k3p = -max(u3, 0.0) ** 1.5 - alpha * max(u3, 0.0) ** 0.25 * p3
+        u4, p4 = u + h * k3u, p + h * k3p
+        k4u = p4
+        k4p = -max(u4, 0.0) ** 1.5 - alpha * max(u4, 0.0) ** 0.25 * p4
+        un = u + h * (k1u + 2 * k2u + 2 * k3u + k4u) / 6.0
+        pn = p + h * (k1p + 2 * k2p + 2 * k3p + k4p) / 6.0
+        t += h
+        if un <= 0.0 and t > h:
+            # linear interpolation of the exit speed at u = 0
+            s = u / (u - un)
+            return -(p + s * (pn - p))
+        u, p = un, pn
+    return 0.0
+
+
+@lru_cache(maxsize=64)
+def exact_damping_coefficient(e: float) -> float:
+    """c such that a Hertz-Tsuji collision has restitution e exactly (bisection on the
+    dimensionless collision of _dimensionless_restitution; tolerance 1e-7 in e)."""
+    if e >= 1.0:
+        return 0.0
+    lo, hi = 0.0, 10.0
+    while _dimensionless_restitution(hi * math.sqrt(1.5)) > e:
+        hi *= 2.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if _dimensionless_restitution(mid * math.sqrt(1.5)) > e:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo < 1e-9:
+            break
+    return 0.5 * (lo + hi)
+
+
+def hertz_contact_time(m_star: float, r_star: float, e_star: float, v: float) -> float:
+    """Undamped Hertz contact duration 2.87 (m*^2/(R* E*^2 v))^(1/5) (Johnson 1985, Sec. 11.4).
+
+    The constant is 2 (5/4)^(2/5) (3/4)^(2/5) (2/5) B(2/5, 1/2) = 2.8686 for F = (4/3) E* sqrt(R*) d^1.5."""
+    const = 2.0 * 1.25 ** 0.4 * 0.75 ** 0.4 * 0.4 * math.gamma(0.4) * math.gamma(0.5) / math.gamma(0.9)
+    return const * (m_star ** 2 / (r_star * e_star ** 2 * v)) ** 0.2
+
+
+def rayleigh_time(radius: float, density: float, youngs: float, poisson: float) -> float:
+    """Rayleigh time T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766), G = E/(2(1+nu)) (Li et al. 2005)."""
+    g = youngs / (2.0 * (1.0 + poisson))
+    return math.pi * radius * math.sqrt(density / g) / (0.1631 * poisson + 0.8766)
