@@ -43,6 +43,7 @@ def build_parser():
     p.add_argument("what", choices=["dem"])
     p.add_argument("--sizes", type=int, nargs="+", default=[16000, 64000], metavar="N")
     p.add_argument("--steps", type=int, default=5000)
+    p.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
     p.add_argument("--no-peer", action="store_true", help="skip the LIGGGHTS peer run")
     p = sub.add_parser("effects", help="list the effects a scene can switch on")
     p.add_argument("--model", choices=["tfm", "dem"], help="only effects of this model")

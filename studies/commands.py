@@ -105,4 +105,5 @@ def cmd_bench(args):
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
     argv = ["--sizes", *map(str, args.sizes), "--steps", str(args.steps)] + ([] if args.no_peer else ["--liggghts"])
+    argv += ["--threads", str(args.threads)] if args.threads else []
     return bench.main(argv)
