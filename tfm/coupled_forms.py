@@ -26,9 +26,12 @@ All four are solved together (Newton, tfm.solver), so
 In the solids momentum a = max(alpha_s, ALPHA_FLOOR) (twoPhaseEulerFoam's alphaMin): empty cells
 carry "virtual" particles at the floor fraction that follow drag and buoyancy, so the system is never
 singular; gravity acts on alpha_s itself (virtual particles falling freely through the freeboard onto
-the bed surface made the step diverge), as do the continuity equations. The viscosities, the granular temperature and
-beta are lagged at the old state (Picard in time), which keeps Newton's Jacobian that of a
-quasi-linear system except for convection, P_s(alpha_s) and the transport.
+the bed surface made the step diverge), as do the continuity equations. beta, g0 and the alpha_s
+of the viscosities are lagged at the old state (Picard in time), as is the strain of the Schaeffer
+viscosity (bounded by MU_FRICTION_MAX); Theta is whatever the caller passes: tfm.solver passes the
+algebraic Theta of the new u_s and alpha_s (implicit, tfm.solver.IMPLICIT_THETA), since a lagged
+Theta made the kinetic-collisional pressure flip-flop. Both phases carry a lagged upwind-equivalent
+artificial viscosity (UPWIND_VISCOSITY) that stabilises the P2 advection.
 """
 import ufl
 
@@ -51,6 +54,13 @@ SOLIDS_VISCOSITY_FLOOR = 0.05
 pressure nor viscosity, the inviscid two-fluid system is ill-posed and grid-scale velocity modes grow
 at a rate independent of dt (seen at the top of a settling bed). 0.05 Pa s is below the kinetic
 viscosity of these beads at Theta = 0.01 m2/s2 (about 0.1 Pa s at alpha_s = 0.3)."""
+
+UPWIND_VISCOSITY = 0.25
+"""Artificial viscosity alpha rho UPWIND_VISCOSITY |u^n| h added to each phase (h the cell diameter,
+u^n the old velocity, lagged): the streamline diffusion of first-order upwinding, |u| h_node / 2 with
+the P2 node spacing h/2. Without it the Galerkin P2 advection of the nearly inviscid dilute solids
+(and of the jet) has cell Peclet numbers of 10^2-10^4 and the virtual particles above a bed surface
+develop grid-scale velocities that grow without bound (|u_s| 0.2 -> 190 m/s in 0.02 s)."""
 
 SLIP_FLOOR = 1e-8
 """Added (squared) under the slip's square root: |u_g - u_s| is smooth at zero slip."""
@@ -99,6 +109,12 @@ def solids_viscous_stress(closures, c, alpha_s, theta, u_s_old, u_s):
     return viscous_stress(mu, lam, strain_rate(u_s))
 
 
+def upwind_stress(alpha_n, rho, u_n, u, h):
+    """2 mu_up D(u) with mu_up = alpha^n rho UPWIND_VISCOSITY |u^n| h (lagged; see UPWIND_VISCOSITY)."""
+    speed = ufl.sqrt(ufl.inner(u_n, u_n) + SLIP_FLOOR ** 2)
+    return 2.0 * alpha_n * rho * UPWIND_VISCOSITY * speed * h * strain_rate(u)
+
+
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
@@ -109,10 +125,13 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all):
     alpha_g, alpha_gn = 1.0 - alpha_s, 1.0 - alpha_sn
     a, a_n = momentum_fraction(alpha_s), momentum_fraction(alpha_sn)
     beta = exchange_coefficient(closures, c, alpha_sn, u_gn, u_sn)
+    h = ufl.CellDiameter(extract_domain(w))
     sigma_s = (solids_viscous_stress(closures, c, alpha_sn, theta, u_sn, u_s)
+               + upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
                - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
 
-    gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, gas_stress(alpha_g, c.mu_g, u_g), beta, u_s,
+    tau_g = gas_stress(alpha_g, c.mu_g, u_g) + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h)
+    gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, tau_g, beta, u_s,
                                   c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True)
     gravity_on_solids = ufl.max_value(alpha_s, 0.0) / a * c.g  # a (alpha_s/a) rho_s g = alpha_s rho_s g
     solids = phase_momentum_residual(u_s, v_s, p, a, c.rho_s, sigma_s, beta, u_g, gravity_on_solids, dx=dx,

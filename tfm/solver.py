@@ -5,7 +5,9 @@
     report = solver.step()                           # one accepted step (dt may have been cut)
 
 Each step is one nonlinear solve of the backward-Euler system (PETSc SNES, Newton with a
-backtracking line search, LU), then the algebraic granular temperature at the new state. A step is
+backtracking line search, LU: PETSc's own in serial, MUMPS in parallel or after a zero pivot), with
+the algebraic granular temperature of the new state inside it (IMPLICIT_THETA); Theta is then stored
+(DG0) for output and the Johnson-Jackson wall. A step is
 rejected and retried from the saved state with dt/2 when Newton or the linear solve fails, when a
 field is not finite, or when 0 <= alpha_s <= alpha_max breaks by more than BOUND_TOL; dt grows back
 (x2 after GROW_AFTER accepted steps) up to params.time.dt. Below params.time.dt_min the solver
@@ -47,12 +49,29 @@ WALL_PENALTY = 1e4
 """Normal-velocity penalty of the slip walls, in units of the solids inertia rho_s h/dt per area."""
 
 
-THETA_MAX = 10.0
-"""Upper bound of Theta (m2/s2), a fluctuation speed sqrt(3 Theta) of 5.5 m/s, well above spouted-bed
-values (below 1 m2/s2); the closed form diverges as alpha_s -> 0 under shear of the virtual particles."""
+THETA_MAX = 1.0
+"""Upper bound of Theta (m2/s2), a fluctuation speed sqrt(3 Theta) of 1.7 m/s, above spouted-bed values
+(below 1 m2/s2, seed 001 Fig. 13); the closed form diverges as alpha_s -> 0 under shear of the
+virtual particles. With 10 m2/s2 the kinetic pressure of dilute cells at the cap (Theta/h per unit
+solids mass, 250 m/s2 at h = 5 mm) lifted the top of a packed bed into the freeboard."""
 
 THETA_ALPHA_MIN = 1e-4
 """Theta = 0 in cells with less solids than this (no particles to fluctuate)."""
+
+THETA_DILUTE_ALPHA = 0.1
+"""Below this solids fraction the cap on Theta falls as THETA_MAX (alpha_s/THETA_DILUTE_ALPHA)^2. The
+algebraic balance has no dissipation left as alpha_s -> 0 (gamma ~ alpha_s^2) while the production
+by shear stays ~ alpha_s, so the grid-scale shear between a bed surface and the virtual particles
+above it gave Theta = 0.3-10 m2/s2 at alpha_s = 1e-3..1e-2, whose kinetic pressure (Theta/h per
+unit solids mass, 60-2000 m/s2) blew those cells away (|u_s| 1-6 m/s above a packed bed)."""
+
+THETA_FLOOR = 1e-10
+"""Added (m2/s2) to the implicit Theta: sqrt(Theta) of the viscosities has a finite derivative at rest."""
+
+IMPLICIT_THETA = True
+"""The algebraic Theta enters the step's solids stresses as a function of the new u_s and alpha_s
+(inside Newton). Lagged at the old strain, its kinetic-collisional pressure (8.5 kPa at alpha_s =
+0.375, Theta = 1 m2/s2) fed back on the next step's strain and a packed bed erupted after 0.03-0.1 s."""
 
 QUADRATURE_DEGREE = 4
 """Cell quadrature of the coupled residual (exact for the P2 mass and viscous terms)."""
@@ -122,13 +141,14 @@ class TFMSolver:
     """Coupled TFM on a planar 2D mesh in (x, z) with facet tags of meshes.tags."""
 
     def __init__(self, mesh, facet_tags, params: TFMParams, newton_rtol=1e-9, newton_atol=1e-10,
-                 newton_max_it=25):
+                 newton_max_it=25, gas_wall_slip=False):
         if mesh.topology.dim != 2:
             raise ValueError(f"TFMSolver is planar 2D for now (mesh has dimension {mesh.topology.dim})")
         if not isinstance(params.closures.granular_temperature, GranularTemperatureAlgebraic):
             raise NotImplementedError("the coupled solver has only the algebraic granular temperature so far; "
                                       "use Closures(granular_temperature=GranularTemperatureAlgebraic())")
         self.mesh, self.facet_tags, self.params = mesh, facet_tags, params
+        self.gas_wall_slip = gas_wall_slip
         self.W = mixed_space(mesh)
         self.w, self.w_n = fem.Function(self.W), fem.Function(self.W)
         self.theta = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="theta")
@@ -140,7 +160,8 @@ class TFMSolver:
         self.bcs = self._dirichlet_conditions()
         ds = ufl.Measure("ds", domain=mesh, subdomain_data=facet_tags)
         self.ds = ds
-        residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), self.theta, self.c,
+        theta = self._algebraic_theta(implicit=True) if IMPLICIT_THETA else self.theta
+        residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures, ufl.dx(metadata={"quadrature_degree": QUADRATURE_DEGREE}),
                                     ds(tags.OUTLET), ds) + self._wall_terms(ds)
         self._problem = _NewtonProblem(residual, self.w, self.bcs)
@@ -160,6 +181,8 @@ class TFMSolver:
         wall, inlet, outlet = self._facets(tags.WALL), self._facets(tags.INLET), self._facets(tags.OUTLET)
         for sub, rest_facets in ((0, wall), (1, np.concatenate([wall, inlet]) if isinstance(
                 self.params.solids_wall, WallNoSlip) else inlet)):
+            if sub == 0 and self.gas_wall_slip:
+                continue
             V, _ = self.W.sub(sub).collapse()
             zero = fem.Function(V)
             dofs = fem.locate_dofs_topological((self.W.sub(sub), V), fdim, rest_facets)
@@ -168,7 +191,7 @@ class TFMSolver:
         self._inlet_value = fem.Function(V)
         inlet_dofs = fem.locate_dofs_topological((self.W.sub(0), V), fdim, inlet)
         wall_dofs = fem.locate_dofs_topological((self.W.sub(0), V), fdim, wall)
-        keep = ~np.isin(inlet_dofs[0], wall_dofs[0])
+        keep = np.ones(len(inlet_dofs[0]), bool) if self.gas_wall_slip else ~np.isin(inlet_dofs[0], wall_dofs[0])
         bcs.insert(0, fem.dirichletbc(self._inlet_value, [inlet_dofs[0][keep], inlet_dofs[1][keep]], self.W.sub(0)))
         Q, _ = self.W.sub(2).collapse()
         zero_p = fem.Function(Q)
@@ -182,17 +205,22 @@ class TFMSolver:
         return bcs
 
     def _wall_terms(self, ds):
-        """Solids slip walls: penalty on u_s . n, and the Johnson-Jackson shear c_w u_slip . v (1987)."""
+        """Solids slip walls: penalty on u_s . n, and the Johnson-Jackson shear c_w u_slip . v (1987);
+        with gas_wall_slip the same normal penalty on u_g (zero shear: a verification option, it makes
+        a column one-dimensional)."""
         wall = self.params.solids_wall
-        if isinstance(wall, WallNoSlip):
-            return 0
-        _, u_s, _, alpha_s = ufl.split(self.w)
-        _, v_s, _, _ = ufl.TestFunctions(self.W)
+        u_g, u_s, _, alpha_s = ufl.split(self.w)
+        v_g, v_s, _, _ = ufl.TestFunctions(self.W)
         _, u_sn, _, alpha_sn = ufl.split(self.w_n)
         n = ufl.FacetNormal(self.mesh)
         h = ufl.CellDiameter(self.mesh)
         c = self.c
-        form = WALL_PENALTY * c.rho_s * h / c.dt * ufl.dot(u_s, n) * ufl.dot(v_s, n) * ds(tags.WALL)
+        form = 0
+        if self.gas_wall_slip:
+            form += WALL_PENALTY * c.rho_s * h / c.dt * ufl.dot(u_g, n) * ufl.dot(v_g, n) * ds(tags.WALL)
+        if isinstance(wall, WallNoSlip):
+            return form
+        form += WALL_PENALTY * c.rho_s * h / c.dt * ufl.dot(u_s, n) * ufl.dot(v_s, n) * ds(tags.WALL)
         if isinstance(wall, WallJohnsonJackson):
             a = momentum_fraction(alpha_sn)
             g0 = radial_distribution_lun(a, c.alpha_max)
@@ -218,20 +246,34 @@ class TFMSolver:
         ksp.setType("preonly")
         pc = ksp.getPC()
         pc.setType("lu")
-        pc.setFactorSolverType("mumps")
+        if self.mesh.comm.size == 1:  # PETSc LU, nested dissection (no pivoting; MUMPS after a failure)
+            pc.setFactorSolverType("petsc")
+            pc.setFactorOrdering("nd")
+        else:
+            pc.setFactorSolverType("mumps")
         snes.setErrorIfNotConverged(False)
         self._b, self._A = b, A
         return snes
 
-    def _algebraic_theta(self):
-        """Theta of tfm.closures.algebraic_temperature at the new state (drag exchange included)."""
+    def _algebraic_theta(self, implicit=False):
+        """Theta of tfm.closures.algebraic_temperature at the new state (drag exchange included).
+
+        ``implicit``: the form used inside the Newton step, with g0 and beta at the old state (their
+        derivatives are infinite at alpha_s = 0 and at zero slip) and alpha_s, u_s new."""
         u_g, u_s, _, alpha_s = ufl.split(self.w)
         c = self.c
         a = momentum_fraction(alpha_s)
-        g0 = radial_distribution_lun(a, c.alpha_max)
-        beta = exchange_coefficient(self.params.closures, c, alpha_s, u_g, u_s)
+        if implicit:
+            u_gn, u_sn, _, alpha_sn = ufl.split(self.w_n)
+            g0 = radial_distribution_lun(momentum_fraction(alpha_sn), c.alpha_max)
+            beta = exchange_coefficient(self.params.closures, c, alpha_sn, u_gn, u_sn)
+        else:
+            g0 = radial_distribution_lun(a, c.alpha_max)
+            beta = exchange_coefficient(self.params.closures, c, alpha_s, u_g, u_s)
         theta = algebraic_granular_temperature(a, c.rho_s, c.d, c.e, g0, strain_rate(u_s), beta)
-        return ufl.conditional(ufl.gt(alpha_s, THETA_ALPHA_MIN), ufl.min_value(theta, THETA_MAX), 0.0)
+        cap = THETA_MAX * ufl.min_value(alpha_s / THETA_DILUTE_ALPHA, 1.0) ** 2
+        theta = ufl.conditional(ufl.gt(alpha_s, THETA_ALPHA_MIN), ufl.min_value(theta, cap), 0.0)
+        return theta + THETA_FLOOR if implicit else theta
 
     # ---- state ------------------------------------------------------------------------------
     def sub_function(self, index, which="current"):
@@ -285,20 +327,41 @@ class TFMSolver:
         self._inlet_value.x.array[1::2] = self.params.inlet.velocity_at(t)
 
     def _newton(self):
-        """Solve F(w) = 0 from the old state; (converged, iterations, reason)."""
+        """Solve F(w) = 0 from the old state; (converged, iterations, reason). A failed unpivoted
+        factorisation is retried at once with MUMPS."""
+        result = self._newton_once()
+        if not result[0] and self._use_pivoting_lu():
+            result = self._newton_once()
+        return result
+
+    def _newton_once(self):
         self.w.x.array[:] = self.w_n.x.array
         set_bc(self.w.vector, self.bcs)
         self.w.x.scatter_forward()
         try:
             self._snes.solve(None, self.w.vector)
         except PETSc.Error as exc:  # a failed factorisation
+            self._linear_failure = True
             return False, self._snes.getIterationNumber(), f"PETSc error {exc}"
         self.w.x.scatter_forward()
         reason = self._snes.getConvergedReason()
         ksp_reason = self._snes.getKSP().getConvergedReason()
         if reason <= 0:
+            self._linear_failure = ksp_reason < 0  # e.g. a zero pivot of the unpivoted LU
             return False, self._snes.getIterationNumber(), f"SNES reason {reason} (KSP reason {ksp_reason})"
         return True, self._snes.getIterationNumber(), "converged"
+
+    def _use_pivoting_lu(self):
+        """After a linear failure with PETSc's unpivoted LU, switch to MUMPS for the rest of the run;
+        True if it switched."""
+        pc = self._snes.getKSP().getPC()
+        if not getattr(self, "_linear_failure", False) or pc.getFactorSolverType() == "mumps":
+            return False
+        self._linear_failure = False
+        pc.reset()
+        pc.setType("lu")
+        pc.setFactorSolverType("mumps")
+        return True
 
     def _bounds_violation(self):
         """None if the trial state is finite and 0 <= alpha_s <= alpha_max (to BOUND_TOL), else why."""

@@ -8,8 +8,9 @@ from mpi4py import MPI
 from meshes import tags
 
 
-def rectangle_bundle(width, height, nx, nz, inlet=False, outlet=False, diagonal="crossed"):
+def rectangle_bundle(width, height, nx, nz, inlet=False, outlet=False, diagonal="crossed", inlet_width=None):
     """[-width/2, width/2] x [0, height]: floor INLET (whole floor) or WALL, top OUTLET or WALL, sides WALL.
+    ``inlet_width``: only the floor facets with |x| < inlet_width/2 are INLET (a jet), the rest WALL.
 
     Returns an object with ``.mesh`` and ``.facet_tags`` like meshes.build.MeshBundle."""
     m = mesh.create_rectangle(MPI.COMM_WORLD, [np.array([-width / 2, 0.0]), np.array([width / 2, height])],
@@ -18,7 +19,10 @@ def rectangle_bundle(width, height, nx, nz, inlet=False, outlet=False, diagonal=
     fdim = 1
     m.topology.create_connectivity(fdim, 2)
     found = []
-    for tag, where in ((tags.INLET if inlet else tags.WALL, lambda x: np.isclose(x[1], 0.0)),
+    half = width if inlet_width is None else inlet_width / 2
+    for tag, where in ((tags.INLET if inlet else tags.WALL,
+                        lambda x: np.isclose(x[1], 0.0) & (np.abs(x[0]) <= half + 1e-12)),
+                       (tags.WALL, lambda x: np.isclose(x[1], 0.0)),
                        (tags.OUTLET if outlet else tags.WALL, lambda x: np.isclose(x[1], height)),
                        (tags.WALL, lambda x: np.isclose(np.abs(x[0]), width / 2))):
         facets = mesh.locate_entities_boundary(m, fdim, where)

@@ -3,9 +3,8 @@
 What is checked here, and against what:
 - solids volume in a closed box is conserved to round-off by the coupled step (exact discrete
   identity of the DG0 upwind transport: interior fluxes cancel), with 0 <= alpha_s <= alpha_max up to
-  the Newton tolerance (BOUND_TOL = 1e-10; -1.2e-11 seen) and Theta >= 0 at every step. SHORT window only (30 steps of a settling column):
-  the settling column of 1000 steps does not run yet (a grid-scale solids-velocity instability near the
-  bed surface after about 0.03 s; see the tfm/ report), so the 1000-step requirement is not met.
+  the Newton tolerance (BOUND_TOL = 1e-10) and Theta >= 0 at every step: 30 steps here, the 1000-step
+  column is a validate run in test_coupled_physics.py.
 - the adaptive step raises TFMStepError with the time and the floor in its message, keeping the last
   accepted state, when Newton cannot converge even at dt_min;
 - run_tfm returns its time series and averages, and a checkpoint restart reproduces the state.

@@ -1,0 +1,161 @@
+"""Physical checks of the coupled TFM step (tfm/solver.py) on small rectangular columns.
+
+- Packed bed below minimum fluidisation: the gas pressure drop against the Ergun (1952) equation
+  (coupling.drag.ergun_pressure_gradient) summed over the cells of the computed bed, at the computed
+  superficial gas velocity, plus the gas column rho_g g H; solids at rest.
+- Settling column in a closed box: solids volume conserved (discrete identity), bounds every step.
+- Packed start at alpha_max = 0.65 under a narrow jet: runs without NaN, bounded, mass kept.
+"""
+import numpy as np
+import pytest
+import ufl
+from dolfinx import fem
+
+from coupling.drag import ergun_pressure_gradient
+from meshes import tags
+from rectangles import rectangle_bundle
+from tfm.params import (Closures, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallFreeSlip,
+                        WallJohnsonJackson, WallNoSlip)
+from tfm.solver import BOUND_TOL, TFMSolver
+
+ALGEBRAIC = Closures(granular_temperature=GranularTemperatureAlgebraic())
+
+
+def _column_measures(solver, width):
+    """(pressure drop at the inlet, superficial gas velocity through the outlet, alpha_s per cell,
+    cell areas, solids-mass-weighted rms |u_s|)."""
+    u_g, u_s, p, alpha_s = ufl.split(solver.w_n)
+    n = ufl.FacetNormal(solver.mesh)
+    area = fem.assemble_scalar(fem.form(1.0 * solver.ds(tags.INLET)))
+    dp = fem.assemble_scalar(fem.form(p * solver.ds(tags.INLET))) / area
+    flux = fem.assemble_scalar(fem.form((1.0 - alpha_s) * ufl.dot(u_g, n) * solver.ds(tags.OUTLET))) / width
+    V0 = solver.theta.function_space
+    vol = fem.assemble_vector(fem.form(ufl.TestFunction(V0) * ufl.dx)).array
+    ke = fem.assemble_scalar(fem.form(alpha_s * ufl.inner(u_s, u_s) * ufl.dx))
+    u_rms = np.sqrt(ke / fem.assemble_scalar(fem.form(alpha_s * ufl.dx)))
+    return dp, flux, solver.alpha_values().copy(), vol, u_rms
+
+
+def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop():
+    """Bed of 2.03 mm glass at alpha_s = 0.6, 0.06 m deep, air at 1.25 m/s interstitial at the inlet
+    (superficial 0.51 m/s, about half of U_mf = 1.02 m/s), 0.1 s. Walls slip for both phases (the
+    column is one-dimensional). Reference, by hand from the computed state: Ergun's
+    -dp/dz(alpha_g, U) of each cell with alpha_s > 0.3 times its area / width, at the superficial
+    velocity U measured at the outlet, plus rho_g g H. Measured: dp/reference = 0.997; solids rms
+    speed 2.7e-3 m/s (a slow relaxation of the frictional pressure; 0.2 % of the gas speed)."""
+    width, height = 0.01, 0.1
+    column = rectangle_bundle(width, height, 2, 20, inlet=True, outlet=True)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=1.25, ramp_time=0.01),
+                       time=TimeStepping(dt=1e-3, t_end=1.0), initial_alpha_s=0.6, bed_height=0.06)
+    solver = TFMSolver(column.mesh, column.facet_tags, params, gas_wall_slip=True)
+    solver.patch_bed()
+    while solver.t < 0.1 - 1e-12:
+        solver.step()
+    dp, U, a, vol, u_rms = _column_measures(solver, width)
+    g, gas = params.gravity, params.gas
+    bed = a > 0.3
+    ergun = np.sum(vol[bed] * ergun_pressure_gradient(1.0 - a[bed], U, params.particles.d, gas.rho_g, gas.mu_g)) / width
+    reference = ergun + gas.rho_g * g * height
+    print(f"\npacked bed: dp {dp:.2f} Pa, Ergun + gas column {reference:.2f} Pa (ratio {dp / reference:.4f}), "
+          f"U {U:.4f} m/s, solids rms speed {u_rms:.2e} m/s, alpha_s max {a.max():.4f}")
+    assert U == pytest.approx(0.4 * 1.25, rel=0.05)  # (1 - alpha_s at the inlet) u_in
+    assert dp == pytest.approx(reference, rel=0.05)
+    assert u_rms < 0.01
+
+
+def test_drag_supported_bed_carries_its_weight():
+    """Bed above minimum fluidisation, started at its equilibrium: alpha_s = 0.45 below 0.05 m, gas
+    at u_in = 3.243 m/s (superficial 1.78 m/s = 1.75 U_mf of the 0.6 bed), where Ergun's -dp/dz
+    equals alpha_s (rho_s - rho_g) g (solved by hand with coupling.drag.ergun_pressure_gradient;
+    Gidaspow's blend is 99.5 % Ergun there). Reference: the weight of the computed solids per unit
+    area, sum alpha_K |K| (rho_s - rho_g) g / width, plus rho_g g H. Compared over t = 0.01-0.04 s
+    (every step); measured ratio 0.970-0.989. Not compared later: the uniform fluidised state is
+    linearly unstable (Jackson 1963) and a compaction wave grows (dp 236-672 Pa over 0.1-0.2 s,
+    time-average 418 Pa vs 527 Pa; a long average is not affordable here)."""
+    width, height = 0.01, 0.15
+    column = rectangle_bundle(width, height, 2, 30, inlet=True, outlet=True)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=3.243),
+                       time=TimeStepping(dt=1e-3, t_end=1.0), initial_alpha_s=0.45, bed_height=0.05)
+    solver = TFMSolver(column.mesh, column.facet_tags, params, gas_wall_slip=True)
+    solver.patch_bed()
+    g, gas, rho_s = params.gravity, params.gas, params.particles.rho_s
+    ratios = []
+    while solver.t < 0.04 - 1e-12:
+        solver.step()
+        if solver.t > 0.01:
+            dp, U, a, vol, u_rms = _column_measures(solver, width)
+            weight = np.sum(a * vol) * (rho_s - gas.rho_g) * g / width + gas.rho_g * g * height
+            ratios.append(dp / weight)
+    print(f"\nfluidised bed: dp / weight in [{min(ratios):.4f}, {max(ratios):.4f}] over 0.01-0.04 s, "
+          f"U {U:.3f} m/s, alpha_s max {a.max():.4f}")
+    assert U > 1.5 * 1.0185  # above U_mf of the packed bed (Ergun at alpha_s = 0.6: 1.0185 m/s)
+    assert min(ratios) > 0.95 and max(ratios) < 1.05
+
+
+def _settle(steps):
+    box = rectangle_bundle(0.02, 0.06, 4, 12)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallNoSlip(), time=TimeStepping(dt=1e-3, t_end=10.0),
+                       initial_alpha_s=0.4, bed_height=0.03)
+    solver = TFMSolver(box.mesh, box.facet_tags, params)
+    solver.patch_bed()
+    volume = solver.alpha_values().sum()  # uniform crossed mesh: equal cell areas
+    lo, hi, theta_lo, drift = 1.0, 0.0, 0.0, 0.0
+    for _ in range(steps):
+        solver.step()
+        a = solver.alpha_values()
+        lo, hi = min(lo, a.min()), max(hi, a.max())
+        theta_lo = min(theta_lo, solver.theta.x.array.min())
+        drift = max(drift, abs(a.sum() - volume) / volume)
+    print(f"\n{steps} coupled steps to t = {solver.t:.4f} s: relative solids drift {drift:.1e}, "
+          f"alpha_s in [{lo:.2e}, {hi:.5f}], min Theta {theta_lo:.1e}")
+    return drift, lo, hi, theta_lo
+
+
+@pytest.mark.validate
+def test_settling_column_1000_steps_conserves_and_stays_bounded():
+    """Closed box 0.02 x 0.06 m, bed at 0.4 below 0.03 m, 1000 steps of 1e-3 s (about 5 min on one
+    core). Against the exact discrete identity (interior upwind fluxes cancel): relative drift of the
+    solids volume <= 1e-10; 0 <= alpha_s <= alpha_max up to BOUND_TOL (the Newton tolerance; -7.6e-13
+    measured), Theta >= 0. Measured: drift 3.7e-16, alpha_s max 0.5848."""
+    drift, lo, hi, theta_lo = _settle(1000)
+    assert drift < 1e-10
+    assert lo >= -BOUND_TOL and hi <= 0.65
+    assert theta_lo >= 0.0
+    assert hi > 0.55  # the bed compacted
+
+
+def _jet(end_time):
+    box = rectangle_bundle(0.04, 0.08, 4, 8, inlet=True, outlet=True, inlet_width=0.01)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallJohnsonJackson(), inlet=Inlet(velocity=26.68),
+                       time=TimeStepping(dt=5e-4, t_end=10.0), initial_alpha_s=0.65, bed_height=0.05)
+    solver = TFMSolver(box.mesh, box.facet_tags, params)
+    solver.patch_bed()
+    volume = solver.alpha_values().sum()
+    lo, hi = 1.0, 0.0
+    while solver.t < end_time - 1e-12:
+        solver.step()
+        a = solver.alpha_values()
+        assert np.all(np.isfinite(solver.w_n.x.array))
+        lo, hi = min(lo, a.min()), max(hi, a.max())
+    print(f"\njet on a packed bed to t = {solver.t:.4f} s: alpha_s in [{lo:.2e}, {hi:.6f}], "
+          f"solids volume {solver.alpha_values().sum() / volume:.6f} of the initial")
+    return solver, volume, lo, hi
+
+
+def test_packed_start_under_jet_first_steps():
+    """Bed patched at alpha_max = 0.65 (seed 001's start; the Johnson-Jackson pressure there is its
+    tangent continuation, 1.1e12 Pa) below 0.05 m in a 0.04 x 0.08 m box, 26.68 m/s jet through a
+    0.01 m inlet: the first 2 ms (dt cut as needed) are finite, bounded and conserve the solids
+    (nothing has reached the outlet)."""
+    solver, volume, lo, hi = _jet(0.002)
+    assert lo >= -BOUND_TOL and hi <= 0.65 + BOUND_TOL
+    assert solver.alpha_values().sum() == pytest.approx(volume, rel=1e-10)
+
+
+@pytest.mark.validate
+def test_packed_start_under_jet_half_second():
+    """As above for 0.5 s (issue 5 hard case on a small box): no NaN, bounded; solids may leave only
+    through the outlet, so the volume does not grow."""
+    solver, volume, lo, hi = _jet(0.5)
+    assert lo >= -BOUND_TOL and hi <= 0.65 + BOUND_TOL
+    assert solver.alpha_values().sum() <= volume * (1 + 1e-10)
