@@ -16,7 +16,8 @@ from dem.settle import bed_height, packing_fraction, settle
 from dem.snapshot import write_snapshot
 
 from . import atomic
-from .dem_params import dem_laws
+from .errors import SceneError
+from .dem_params import dem_laws, time_step_info
 from .dem_walls import particle_walls
 from .derived import bed_height_for, derived_quantities
 from .meshing import geometry_of
@@ -48,10 +49,21 @@ def particle_count(scene) -> int:
     return int(next(d.value for d in derived_quantities(scene) if d.label == "particles"))
 
 
-def dem_config(scene, n, walls=None):
-    """The DEM configuration of the scene's particles (monodisperse) and effects."""
+def dem_config(scene, n, walls=None, dt=None):
+    """The DEM configuration of the scene's particles (monodisperse) and effects; dt defaults to
+    numerics.dt_dem."""
+    laws = dem_laws(scene)
+    if dt is not None:
+        laws["dt"] = dt
     return DEMConfig(radii=np.full(n, 0.5 * scene.particles.diameter), density=scene.particles.density,
-                     walls=walls if walls is not None else particle_walls(scene), **dem_laws(scene))
+                     walls=walls if walls is not None else particle_walls(scene), **laws)
+
+
+def settling_step(scene):
+    """Settling only prepares a state at rest, so it runs at 90 % of the largest step the DEM accepts
+    (dem.timestep) rather than at numerics.dt_dem when that is smaller."""
+    info = time_step_info(scene)
+    return max(scene.numerics.dt_dem, 0.9 * info.max_fraction * info.critical)
 
 
 def _inside(scene, r):
@@ -70,7 +82,10 @@ def insert(scene, cfg, seed=0):
     half = 0.5 * (g.width if g.family == "slot" else g.column_diameter)
     lo = (-half, 0.0 if g.family == "slot" else -half, r)
     hi = (half, g.depth if g.family == "slot" else half, z_top)
-    return insert_random(cfg.radii, lo, hi, walls=cfg.walls, inside=_inside(scene, r), seed=seed, gap=0.1 * r)
+    try:
+        return insert_random(cfg.radii, lo, hi, walls=cfg.walls, inside=_inside(scene, r), seed=seed, gap=0.1 * r)
+    except ValueError as exc:  # the bed does not fit below the column top at the insertion fraction
+        raise SceneError("particles.count", f"cannot be inserted in the column: {exc}") from None
 
 
 def cross_section_fn(scene):
@@ -91,7 +106,7 @@ def settle_scene(scene, out_dir, seed=0, max_steps=400_000, log=print, resume=Fa
     """Insert (or resume from out_dir/checkpoint.npz), settle, measure; write settled.npz,
     particles.vtu and settle.json into out_dir. Returns SettledBed."""
     from .progress import Progress
-    cfg = dem_config(scene, particle_count(scene))
+    cfg = dem_config(scene, particle_count(scene), dt=settling_step(scene))
     ckpt = out_dir / "checkpoint.npz"
     t0 = time.perf_counter()
     if resume and ckpt.exists():
