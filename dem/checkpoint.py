@@ -2,12 +2,12 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from dem.state import ParticleState
+from meshes.atomic import atomic_path
 
 _HISTORY = ("nbr", "nn", "hist", "bridge", "wnbr", "wnn", "whist", "phist", "xref", "builds", "f", "tq")
 
@@ -22,17 +22,10 @@ def save_checkpoint(path, sim) -> Path:
                   time=np.float64(st.time), step=np.int64(st.step), removed=np.int64(st.removed),
                   removed_ids=np.asarray(getattr(sim, "removed_ids", []), dtype=np.int64))
     arrays.update({"h_" + k: v for k, v in sim.history().items()})
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp.npz")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, **arrays)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+        np.savez(fh, **arrays)
+        fh.flush()
+        os.fsync(fh.fileno())
     return path
 
 

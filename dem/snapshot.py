@@ -1,12 +1,12 @@
 """Particle snapshots as VTK (meshio): points with radius, velocity and angular velocity."""
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import meshio
 import numpy as np
+
+from meshes.atomic import atomic_path
 
 
 def write_particles_vtk(path, x, radius, v, w=None, ids=None) -> Path:
@@ -22,15 +22,8 @@ def write_particles_vtk(path, x, radius, v, w=None, ids=None) -> Path:
             "omega": np.zeros((n, 3)) if w is None else np.asarray(w, float).reshape(n, 3),
             "id": np.arange(n) if ids is None else np.asarray(ids)}
     mesh = meshio.Mesh(points=x, cells=[("vertex", np.arange(n).reshape(-1, 1))], point_data=data)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.stem + ".", suffix=path.suffix)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         meshio.write(tmp, mesh, file_format="vtu" if path.suffix == ".vtu" else "vtk")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
     return path
 
 
