@@ -5,7 +5,7 @@ v(t+dt/2) (velocity-dependent contact terms use the half-step velocity, as in LA
 v(t+dt) = v(t+dt/2) + dt/2 F(t+dt)/m. Angular velocity the same with T/I (spheres, I = 2/5 m r^2;
 orientation is not tracked: spheres need none). Gravity is part of F (in the force kernel).
 Without rotation the translational functions run and w is never touched; with rotation the fused
-*_rot functions advance both in one pass (rotate_half is the stand-alone rotational kick).
+*_rot functions advance both in one pass (one thread launch instead of two).
 No fastmath here: NaNs must stay visible to the checks.
 """
 import math
@@ -55,26 +55,8 @@ def second_half(v, f, inv_mass, dt):
 
 
 @dual()
-def rotate_half(w, tq, inv_inertia, dt):
-    """Half kick of the angular velocity: w += dt/2 T/I. Returns the number of non-finite w."""
-    n = w.shape[0]
-    h = 0.5 * dt
-    bad = 0
-    for i in prange(n):
-        ii = inv_inertia[i]
-        ok = True
-        for c in range(3):
-            w[i, c] += h * tq[i, c] * ii
-            if not math.isfinite(w[i, c]):
-                ok = False
-        if not ok:
-            bad += 1
-    return bad
-
-
-@dual()
 def first_half_rot(x, v, w, f, tq, inv_mass, inv_inertia, dt, xref, lo, hi, outlet_z):
-    """first_half and rotate_half in one pass (one thread launch instead of two)."""
+    """first_half plus the rotational kick w += dt/2 T/I in one pass; a non-finite w counts as bad."""
     n = x.shape[0]
     h = 0.5 * dt
     disp = 0.0
@@ -103,7 +85,7 @@ def first_half_rot(x, v, w, f, tq, inv_mass, inv_inertia, dt, xref, lo, hi, outl
 
 @dual()
 def second_half_rot(v, w, f, tq, inv_mass, inv_inertia, dt):
-    """second_half and rotate_half in one pass."""
+    """second_half plus the rotational kick w += dt/2 T/I in one pass."""
     n = v.shape[0]
     h = 0.5 * dt
     for i in prange(n):
