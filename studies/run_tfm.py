@@ -164,7 +164,7 @@ def run_scene(scene, out, resume=False, log=print):
                 t_start = float(data["t"])
         bar = Progress(max(n.end_time - t_start, 1e-300), label="tfm" if restart is None else
                        f"tfm from {t_start:g} s", unit="s simulated")
-        log(f"TFM {scene.name}: {cells} cells, {dofs} unknowns, dt {params.time.dt:g} s (cut down to "
+        log(f"TFM {scene.name}: {cells} cells, {params.element} elements, {dofs} unknowns, dt {params.time.dt:g} s (cut down to "
             f"{params.time.dt_min:g} s on failure), drag {params.closures.drag}, algebraic granular temperature, "
             f"solids wall {params.solids_wall.effect}, {comm.size} MPI rank(s)")
         snaps = {"next": (math.floor(t_start / o.snapshot_interval + 1e-9) + 1) * o.snapshot_interval,
@@ -213,7 +213,7 @@ def run_scene(scene, out, resume=False, log=print):
     cuts = series["cuts"][-steps:] if steps else np.zeros(0)
     dts = series["dt"][-steps:] if steps else np.zeros(0)
     record = cost.record(
-        scene=scene.name, model="tfm", out=str(out), dofs=int(dofs), mpi_ranks=comm.size,
+        scene=scene.name, model="tfm", out=str(out), dofs=int(dofs), element=params.element, mpi_ranks=comm.size,
         mesh_ratio=n.mesh_ratio, dt_max_s=params.time.dt, dt_min_s=params.time.dt_min,
         dt_mean_s=float(np.mean(dts)) if steps else None, dt_smallest_used_s=float(np.min(dts)) if steps else None,
         newton_iterations=int(np.sum(newton)), newton_per_step=float(np.mean(newton)) if steps else None,

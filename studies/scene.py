@@ -109,6 +109,9 @@ class Numerics:
     gas_element: str = key("P2-P1", doc="CFD-DEM gas elements: 'P2-P1' (Taylor-Hood) or 'P1-P1' (about 3x "
                            "cheaper, but its pressure modes imprint a cell-scale pattern on dense beds: for tests)",
                            rule=r.one_of("P1-P1", "P2-P1"))
+    tfm_element: str = key("P1-P1", doc="TFM velocity-pressure elements: 'P1-P1' (equal order, PSPG-stabilised, "
+                           "tfm/pressure_stabilisation.py) or 'P2-P1' (Taylor-Hood, about 5x the cost per step)",
+                           rule=r.one_of("P1-P1", "P2-P1"))
     tfm_initial_fraction: float = key(0.65, doc="TFM: solids fraction patched below bed_height at t = 0",
                                       rule=r.open_interval(0.0, 0.74))
 

@@ -22,6 +22,7 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
   operating.inlet_velocity, ramp_time                     -> Inlet(velocity, ramp_time): u_in(t) ramped linearly
   numerics.dt_gas, end_time                               -> TimeStepping(dt, t_end, dt_min = DT_MIN_FRACTION dt)
   numerics.tfm_initial_fraction, static bed height H0     -> initial_alpha_s, bed_height (patched bed, seed 001)
+  numerics.tfm_element                                    -> element ('P1-P1' or 'P2-P1')
   walls.gas                                               -> gas_wall_slip(scene) (TFMSolver option)
 
 operating.outlet_pressure is a constant gauge offset of an incompressible gas: the engine keeps
@@ -61,7 +62,7 @@ _KEYS = {
     "Inlet.velocity": "operating.inlet_velocity", "Inlet.ramp_time": "operating.ramp_time",
     "TimeStepping.dt": "numerics.dt_gas", "TimeStepping.t_end": "numerics.end_time",
     "TimeStepping.dt_min": "numerics.dt_gas", "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
-    "TFMParams.bed_height": "particles.bed_height",
+    "TFMParams.bed_height": "particles.bed_height", "TFMParams.element": "numerics.tfm_element",
     "FrictionalViscositySchaeffer.": "effects.frictional-viscosity-schaeffer.",
     "FrictionalPressureJohnsonJackson.": "effects.frictional-pressure.",
     "WallJohnsonJackson.": "effects.wall-johnson-jackson.",
@@ -175,5 +176,5 @@ def tfm_params(scene) -> tp.TFMParams:
     inlet = _built(lambda: tp.Inlet(velocity=op.inlet_velocity, ramp_time=op.ramp_time))
     time = _built(lambda: tp.TimeStepping(dt=n.dt_gas, t_end=n.end_time, dt_min=DT_MIN_FRACTION * n.dt_gas))
     return _built(lambda: tp.TFMParams(particles=particles, gas=gas, closures=c, solids_wall=wall, inlet=inlet,
-                                       time=time, initial_alpha_s=n.tfm_initial_fraction,
+                                       time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        bed_height=static_bed_height(scene)))

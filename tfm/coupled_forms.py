@@ -1,7 +1,8 @@
 """Residual of one backward-Euler step of the coupled two-fluid model (seed 001 Eqs. 1-2).
 
-Unknowns of step n -> n+1, one mixed Function w = (u_g, u_s, p, alpha_s): velocities P2, gas pressure
-P1 (shared by both phases), solids fraction DG0; alpha_g = 1 - alpha_s. Tested with (v_g, v_s, q, r):
+Unknowns of step n -> n+1, one mixed Function w = (u_g, u_s, p, alpha_s): velocities P2 (or P1 with
+the PSPG term of tfm.pressure_stabilisation added to the mixture equation), gas pressure P1 (shared
+by both phases), solids fraction DG0; alpha_g = 1 - alpha_s. Tested with (v_g, v_s, q, r):
 
   gas      a_g rho_g [(u_g - u_g^n)/dt + (grad u_g) u_g] = -a_g grad p + div tau_g + a_g rho_g g
                                                           + beta (u_s - u_g)
@@ -44,6 +45,7 @@ from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.solids_pressure import solids_pressure_lun
 from tfm.closures.strain_rate import second_invariant_deviatoric, strain_rate
 from tfm.phase_momentum import gas_stress, phase_momentum_residual
+from tfm.pressure_stabilisation import pressure_stabilisation, stabilisation_parameter
 from tfm.solids_continuity import upwind_flux_form
 
 ALPHA_FLOOR = 1e-6
@@ -115,10 +117,12 @@ def upwind_stress(alpha_n, rho, u_n, u, h):
     return 2.0 * alpha_n * rho * UPWIND_VISCOSITY * speed * h * strain_rate(u)
 
 
-def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all):
+def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
-    the whole boundary (mixture-flux boundary term)."""
+    the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
+    continuity the equal-order pressure stabilisation of tfm.pressure_stabilisation with the gas
+    momentum residual (P1-P1 elements)."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -139,8 +143,19 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all):
     n = ufl.FacetNormal(extract_domain(w))
     mixture_flux = alpha_g * u_g + alpha_s * u_s
     mixture = -ufl.inner(mixture_flux, ufl.grad(q)) * dx + ufl.inner(mixture_flux, n) * q * ds_all
+    if stabilise_pressure:
+        tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, c.dt)
+        mixture += pressure_stabilisation(tau, gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c), q, dx)
     transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow)
     return gas + solids + mixture + transport
+
+
+def gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c):
+    """R_g = alpha_g rho_g [(u_g - u_g^n)/dt + (grad u_g) u_g] + alpha_g grad p + beta (u_g - u_s)
+    - alpha_g rho_g g: the gas momentum balance in strong form without its viscous second
+    derivatives (zero inside P1 cells), for tfm.pressure_stabilisation."""
+    return (alpha_g * c.rho_g * ((u_g - u_gn) / c.dt + ufl.grad(u_g) * u_g) + alpha_g * ufl.grad(p)
+            + beta * (u_g - u_s) - alpha_g * c.rho_g * c.g)
 
 
 def extract_domain(expr):

@@ -16,6 +16,10 @@ from typing import Optional, Union
 from coupling.drag import DRAG_LAWS
 
 
+ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
+"""Velocity-pressure pairs of the coupled solver and their velocity degree (the pressure is P1)."""
+
+
 class TFMParameterError(ValueError):
     """A TFM parameter breaks its rule; the message names the field."""
 
@@ -240,6 +244,9 @@ class TFMParams:
     gravity: float = 9.81
     initial_alpha_s: float = 0.65
     bed_height: float = 0.10
+    element: str = "P2-P1"
+    """Velocity-pressure pair: 'P2-P1' (Taylor-Hood) or 'P1-P1' (equal order with the pressure
+    stabilisation of tfm.pressure_stabilisation; about 5x cheaper per step)."""
 
     def __post_init__(self):
         for name, kind in (("particles", Particles), ("gas", Gas), ("closures", Closures),
@@ -250,6 +257,7 @@ class TFMParams:
             _fail(self, "solids_wall", "must be WallJohnsonJackson, WallNoSlip or WallFreeSlip", self.solids_wall)
         _non_negative(self, "gravity")
         _positive(self, "bed_height")
+        _choice(self, "element", ELEMENTS)
         value = self.initial_alpha_s
         if not (_number(value) and 0 <= value <= self.particles.alpha_max):
             _fail(self, "initial_alpha_s", f"must lie in [0, alpha_max = {self.particles.alpha_max}]", value)

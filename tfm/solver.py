@@ -4,7 +4,9 @@
     solver.patch_bed()                               # alpha_s = initial_alpha_s below bed_height
     report = solver.step()                           # one accepted step (dt may have been cut)
 
-Each step is one nonlinear solve of the backward-Euler system (PETSc SNES, Newton with a
+Elements: params.element 'P2-P1' (Taylor-Hood velocities) or 'P1-P1' (PSPG-stabilised equal order,
+tfm.pressure_stabilisation: 9k instead of 24k unknowns on zhao2008-slot at d_m/d_p = 4, and
+about 5x less work per step). Each step is one nonlinear solve of the backward-Euler system (PETSc SNES, Newton with a
 backtracking line search), with the algebraic granular temperature of the new state inside it
 (IMPLICIT_THETA); Theta is then stored (DG0) for output and the Johnson-Jackson wall. Each Newton
 correction solves the assembled Jacobian by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
@@ -44,7 +46,7 @@ from tfm.closures.johnson_jackson_wall import wall_shear_coefficient
 from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.strain_rate import strain_rate
 from tfm.coupled_forms import coupled_residual, exchange_coefficient, momentum_fraction
-from tfm.params import GranularTemperatureAlgebraic, TFMParams, WallJohnsonJackson, WallNoSlip
+from tfm.params import ELEMENTS, GranularTemperatureAlgebraic, TFMParams, WallJohnsonJackson, WallNoSlip
 
 BOUND_TOL = 1e-10
 """A step whose alpha_s leaves [0, alpha_max] by more than this is rejected (dt cut)."""
@@ -80,8 +82,10 @@ IMPLICIT_THETA = True
 (inside Newton). Lagged at the old strain, its kinetic-collisional pressure (8.5 kPa at alpha_s =
 0.375, Theta = 1 m2/s2) fed back on the next step's strain and a packed bed erupted after 0.03-0.1 s."""
 
-QUADRATURE_DEGREE = 4
-"""Cell quadrature of the coupled residual (exact for the P2 mass and viscous terms)."""
+def quadrature_degree(velocity_degree):
+    """Cell quadrature of the coupled residual: 2k for P_k velocities (exact for their mass and
+    viscous terms)."""
+    return 2 * velocity_degree
 
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton
@@ -125,10 +129,10 @@ def _constants(mesh, params):
     return c
 
 
-def mixed_space(mesh):
-    """W = (u_g P2 vector, u_s P2 vector, p P1, alpha_s DG0)."""
+def mixed_space(mesh, velocity_degree=2):
+    """W = (u_g Pk vector, u_s Pk vector, p P1, alpha_s DG0), k = velocity_degree."""
     cell = mesh.ufl_cell()
-    vec = ufl.VectorElement("CG", cell, 2)
+    vec = ufl.VectorElement("CG", cell, velocity_degree)
     return fem.FunctionSpace(mesh, ufl.MixedElement([vec, vec, ufl.FiniteElement("CG", cell, 1),
                                                      ufl.FiniteElement("DG", cell, 0)]))
 
@@ -180,7 +184,8 @@ class TFMSolver:
                                       "use Closures(granular_temperature=GranularTemperatureAlgebraic())")
         self.mesh, self.facet_tags, self.params = mesh, facet_tags, params
         self.gas_wall_slip = gas_wall_slip
-        self.W = mixed_space(mesh)
+        self.velocity_degree = ELEMENTS[params.element]
+        self.W = mixed_space(mesh, self.velocity_degree)
         self.w, self.w_n = fem.Function(self.W), fem.Function(self.W)
         self.theta = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="theta")
         self.c = _constants(mesh, params)
@@ -193,8 +198,10 @@ class TFMSolver:
         self.ds = ds
         theta = self._algebraic_theta(implicit=True) if IMPLICIT_THETA else self.theta
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
-                                    params.closures, ufl.dx(metadata={"quadrature_degree": QUADRATURE_DEGREE}),
-                                    ds(tags.OUTLET), ds) + self._wall_terms(ds)
+                                    params.closures,
+                                    ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
+                                    ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1
+                                    ) + self._wall_terms(ds)
         self._refactor = True
         self._stale_used = False
         self._always_refactor = False

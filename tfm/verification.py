@@ -27,12 +27,21 @@ from tfm.closures.granular_energy import conductivity_syamlal, dissipation_coeff
 from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.granular_energy_equation import granular_energy_form
 from tfm.phase_momentum import gas_stress, phase_continuity_residual, phase_momentum_residual
+from tfm.pressure_stabilisation import pressure_stabilisation, stabilisation_parameter
 from tfm.solids_continuity import SolidsContinuity
 
 
 # ----------------------------------------------------------------------------- manufactured solution
 MMS_RHO, MMS_MU, MMS_BETA = 1.0, 0.1, 5.0
 MMS_EXPECTED_ORDERS = {"|u|L2": 3.0, "|u|H1": 2.0, "|p|L2": 2.0}
+"""Taylor-Hood P2-P1: the element's approximation orders."""
+MMS_EXPECTED_ORDERS_P1 = {"|u|L2": 2.0, "|u|H1": 1.0, "|p|L2": 1.0}
+"""PSPG-stabilised P1-P1 (tfm.pressure_stabilisation): the element's orders for u; for p the
+proven lower bound O(h) (Franca & Hughes, Comput. Methods Appl. Mech. Eng. 69 (1988) 89), which
+the smooth solution exceeds (measured 1.70 on N 32 -> 64 and 64 -> 128): checked one-sided."""
+MMS_ONE_SIDED_P1 = {"|p|L2"}
+MMS_CASES = {2: (MMS_EXPECTED_ORDERS, set(), 4, 4), 1: (MMS_EXPECTED_ORDERS_P1, MMS_ONE_SIDED_P1, 16, 4)}
+"""velocity degree -> (expected orders, orders that are lower bounds, coarsest N, levels) of the verify case."""
 
 
 def mms_exact_fields(x):
@@ -47,7 +56,7 @@ def mms_exact_fields(x):
     return alpha, u, p
 
 
-def mms_errors(n):
+def mms_errors(n, velocity_degree=2, stabilise=None):
     """Steady phase momentum and continuity of tfm/phase_momentum.py on Taylor-Hood P2-P1, on the
     n x n unit square (rho 1, mu 0.1, beta 5 against resting solids), with the sources f (momentum)
     and g = div(alpha u) that make ``mms_exact_fields`` the exact solution (UFL differentiation of the
@@ -55,7 +64,8 @@ def mms_errors(n):
     Returns (|u_h - u|_L2, |u_h - u|_H1, |p_h - p|_L2 with the mean removed, Newton iterations)."""
     m = mesh.create_unit_square(MPI.COMM_WORLD, n, n)
     cell = m.ufl_cell()
-    W = fem.FunctionSpace(m, ufl.MixedElement([ufl.VectorElement("CG", cell, 2), ufl.FiniteElement("CG", cell, 1)]))
+    W = fem.FunctionSpace(m, ufl.MixedElement([ufl.VectorElement("CG", cell, velocity_degree),
+                                                ufl.FiniteElement("CG", cell, 1)]))
     x = ufl.SpatialCoordinate(m)
     alpha, u_e, p_e = mms_exact_fields(x)
     rho, mu, beta = (fem.Constant(m, PETSc.ScalarType(c)) for c in (MMS_RHO, MMS_MU, MMS_BETA))
@@ -73,6 +83,10 @@ def mms_errors(n):
     F = (phase_momentum_residual(u, v, p, alpha, rho, gas_stress(alpha, mu, u), beta, zero, zero, dx=dx)
          - ufl.inner(f, v) * dx
          + phase_continuity_residual(u, q, alpha, dx=dx) - g * q * dx)
+    if velocity_degree == 1 if stabilise is None else stabilise:
+        strong = (ufl.div(alpha * rho * ufl.outer(u, u)) - ufl.div(gas_stress(alpha, mu, u)) + alpha * ufl.grad(p)
+                  + beta * u - f)
+        F += pressure_stabilisation(stabilisation_parameter(alpha, rho, mu, beta, ufl.CellDiameter(m)), strong, q, dx)
 
     fdim = m.topology.dim - 1
     facets = mesh.locate_entities_boundary(m, fdim, lambda X: np.full(X.shape[1], True))
@@ -108,25 +122,34 @@ def mms_errors(n):
     return l2_u, h1_u, l2_p, iterations
 
 
-def mms_orders(sizes):
+def mms_orders(sizes, velocity_degree=2):
     """(errors (len(sizes), 3), observed orders log2(e_coarse/e_fine) (len(sizes) - 1, 3)) for meshes
     n = sizes, each twice the previous; columns |u|L2, |u|H1, |p|L2."""
-    errors = np.array([mms_errors(n)[:3] for n in sizes])
+    errors = np.array([mms_errors(n, velocity_degree)[:3] for n in sizes])
     return errors, np.log2(errors[:-1] / errors[1:])
 
 
-def flow_mms(coarsest=4, levels=4):
-    """Manufactured solution of the gas momentum + continuity discretisation (P2-P1, variable volume
+def flow_mms(coarsest=None, levels=None, velocity_degree=2):
+    """Manufactured solution of the gas momentum + continuity discretisation (variable volume
     fraction, drag, divergence-form convection): observed orders on the two finest meshes against
-    the Taylor-Hood orders |u|L2 3, |u|H1 2, |p|L2 2; within 0.2 of each."""
+    the element's orders (P2-P1: |u|L2 3, |u|H1 2, |p|L2 2; stabilised P1-P1, velocity_degree 1:
+    2, 1 and at least 1 for p); within 0.2 of each, or above a lower bound less 0.2."""
+    expected_orders, lower_bounds, default_coarsest, default_levels = MMS_CASES[velocity_degree]
+    coarsest = default_coarsest if coarsest is None else coarsest
+    levels = default_levels if levels is None else levels
     sizes = [coarsest * 2 ** k for k in range(levels)]
-    errors, rates = mms_orders(sizes)
+    errors, rates = mms_orders(sizes, velocity_degree)
     records = []
-    for col, (name, expected) in enumerate(MMS_EXPECTED_ORDERS.items()):
+    for col, (name, expected) in enumerate(expected_orders.items()):
         shown = ", ".join(f"{e:.3e}" for e in errors[:, col])
-        records.append(record(f"{name} order, N {sizes[-2]}->{sizes[-1]}", rates[-1, col], expected, "-",
-                              f"errors on N = {sizes}: {shown}; expected: the element's order",
-                              tolerance=0.2 / expected))
+        rate, tolerance = rates[-1, col], 0.2 / expected
+        what = "the element's order"
+        if name in lower_bounds:  # one-sided: any order above the bound passes
+            what = "at least this (a proven lower bound)"
+            if rate >= expected - 0.2:
+                tolerance = max(tolerance, abs(rate - expected) / expected)
+        records.append(record(f"{name} order, N {sizes[-2]}->{sizes[-1]}", rate, expected, "-",
+                              f"errors on N = {sizes}: {shown}; expected: {what}", tolerance=tolerance))
     return records
 
 
@@ -405,8 +428,14 @@ def solids_mass_closed_box(cells=16, steps=1000, courant=0.9):
                    f"{res['excess']:.1e}", tolerance=0.0)]
 
 
+def flow_mms_p1(coarsest=None, levels=None):
+    """flow_mms on the stabilised equal-order pair (TFMParams.element 'P1-P1')."""
+    return flow_mms(coarsest, levels, velocity_degree=1)
+
+
 CASES = {
     "flow_mms": flow_mms,
+    "flow_mms_p1": flow_mms_p1,
     "granular_temperature_haff": granular_temperature_haff,
     "closures": closures,
     "solids_mass_closed_box": solids_mass_closed_box,

@@ -36,7 +36,8 @@ def _column_measures(solver, width):
     return dp, flux, solver.alpha_values().copy(), vol, u_rms
 
 
-def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop():
+@pytest.mark.parametrize("element", ["P2-P1", "P1-P1"])
+def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop(element):
     """Bed of 2.03 mm glass at alpha_s = 0.6, 0.06 m deep, air at 1.25 m/s interstitial at the inlet
     (superficial 0.51 m/s, about half of U_mf = 1.02 m/s), 0.1 s. Walls slip for both phases (the
     column is one-dimensional). Reference, by hand from the computed state: Ergun's
@@ -46,7 +47,7 @@ def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop():
     width, height = 0.01, 0.1
     column = rectangle_bundle(width, height, 2, 20, inlet=True, outlet=True)
     params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=1.25, ramp_time=0.01),
-                       time=TimeStepping(dt=1e-3, t_end=1.0), initial_alpha_s=0.6, bed_height=0.06)
+                       time=TimeStepping(dt=1e-3, t_end=1.0), initial_alpha_s=0.6, bed_height=0.06, element=element)
     solver = TFMSolver(column.mesh, column.facet_tags, params, gas_wall_slip=True)
     solver.patch_bed()
     while solver.t < 0.1 - 1e-12:
@@ -56,7 +57,7 @@ def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop():
     bed = a > 0.3
     ergun = np.sum(vol[bed] * ergun_pressure_gradient(1.0 - a[bed], U, params.particles.d, gas.rho_g, gas.mu_g)) / width
     reference = ergun + gas.rho_g * g * height
-    print(f"\npacked bed: dp {dp:.2f} Pa, Ergun + gas column {reference:.2f} Pa (ratio {dp / reference:.4f}), "
+    print(f"\n{element} packed bed: dp {dp:.2f} Pa, Ergun + gas column {reference:.2f} Pa (ratio {dp / reference:.4f}), "
           f"U {U:.4f} m/s, solids rms speed {u_rms:.2e} m/s, alpha_s max {a.max():.4f}")
     assert U == pytest.approx(0.4 * 1.25, rel=0.05)  # (1 - alpha_s at the inlet) u_in
     assert dp == pytest.approx(reference, rel=0.05)

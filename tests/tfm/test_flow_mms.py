@@ -1,4 +1,5 @@
-"""Manufactured solution of the phase momentum operator (tfm/phase_momentum.py) on Taylor-Hood P2-P1.
+"""Manufactured solution of the phase momentum operator (tfm/phase_momentum.py) on Taylor-Hood P2-P1
+and on the stabilised equal-order pair P1-P1.
 
 The set-up is tfm.verification.mms_errors (what `spoutbed verify tfm.flow_mms` runs): steady gas
 momentum with a non-uniform volume fraction, drag against resting solids and the divergence-form
@@ -26,3 +27,26 @@ def test_verify_case_reports_the_three_orders():
     records = flow_mms(coarsest=4, levels=3)
     assert [r["expected"] for r in records] == [3.0, 2.0, 2.0]
     assert all(r["rel_error"] <= r["tolerance"] for r in records), records
+
+
+def test_stabilised_equal_order_orders():
+    """The same manufactured solution on P1-P1 with the PSPG stabilisation of
+    tfm/pressure_stabilisation.py: expected |u|_L2 2, |u|_H1 1 (the element's orders) and |p|_L2 at
+    least 1 (the Franca-Hughes estimate; measured 1.70), on N 32 -> 64 (orders 1.88, 1.01, 1.70)."""
+    records = flow_mms(coarsest=16, levels=3, velocity_degree=1)
+    assert [r["expected"] for r in records] == [2.0, 1.0, 1.0]
+    u_l2, u_h1, p_l2 = (r["measured"] for r in records)
+    assert abs(u_l2 - 2.0) < 0.2 and abs(u_h1 - 1.0) < 0.2
+    assert p_l2 > 1.0 - 0.2
+    assert all(r["rel_error"] <= r["tolerance"] for r in records), records
+
+
+def test_equal_order_without_stabilisation_is_singular():
+    """The stabilisation is what makes P1-P1 solvable: the same manufactured problem on N = 32
+    without it has a singular saddle-point matrix (the direct solver fails: spurious pressure
+    modes), with it the pressure error is 1.2e-2 (tfm.verification.mms_errors)."""
+    import pytest
+    from tfm.verification import mms_errors
+    assert mms_errors(32, velocity_degree=1)[2] < 0.02
+    with pytest.raises(RuntimeError):
+        mms_errors(32, velocity_degree=1, stabilise=False)
