@@ -36,8 +36,15 @@ def cmd_run(args):
         from .run_tfm import run_scene
     summary = run_scene(scene, out, resume=args.resume, log=lambda m: print(m, file=sys.stderr),
                         **({"settled": args.settled} if args.model == "dem" and args.settled else {}))
-    for line in summary:
-        print(line)
+    if _mpi_rank() == 0:
+        for line in summary:
+            print(line)
+
+
+def _mpi_rank():
+    """This process's rank under mpirun (0 when serial)."""
+    from mpi4py import MPI
+    return MPI.COMM_WORLD.rank
 
 
 def cmd_effects(args):

@@ -30,6 +30,7 @@ exit status 1) after checkpointing the last accepted state; no result is written
 from __future__ import annotations
 
 import math
+import os
 import pathlib
 import time
 
@@ -101,6 +102,10 @@ def _snapshot_functions(solver, outlet_pressure):
     return out
 
 
+def _silent(message):
+    """The log of MPI ranks other than 0."""
+
+
 def run_scene(scene, out, resume=False, log=print):
     """Run the scene through the TFM into folder ``out``; returns summary lines (module docstring)."""
     from .tfm_params import gas_wall_slip, tfm_params
@@ -138,6 +143,8 @@ def run_scene(scene, out, resume=False, log=print):
         t0 = time.perf_counter()
         mesh = bundle.mesh
         comm = mesh.comm
+        if comm.rank != 0:  # under mpirun only rank 0 speaks
+            log = _silent
         try:
             solver = TFMSolver(mesh, bundle.facet_tags, params, gas_wall_slip=gas_wall_slip(scene))
         except (NotImplementedError, ValueError) as exc:
@@ -163,7 +170,8 @@ def run_scene(scene, out, resume=False, log=print):
             with np.load(restart) as data:
                 t_start = float(data["t"])
         bar = Progress(max(n.end_time - t_start, 1e-300), label="tfm" if restart is None else
-                       f"tfm from {t_start:g} s", unit="s simulated")
+                       f"tfm from {t_start:g} s", unit="s simulated",
+                       stream=None if comm.rank == 0 else open(os.devnull, "w"))
         log(f"TFM {scene.name}: {cells} cells, {params.element} elements, {dofs} unknowns, dt {params.time.dt:g} s (cut down to "
             f"{params.time.dt_min:g} s on failure), drag {params.closures.drag}, algebraic granular temperature, "
             f"solids wall {params.solids_wall.effect}, {comm.size} MPI rank(s)")

@@ -32,8 +32,9 @@ def grid_inside(mesh, x, z):
     tree = geometry.BoundingBoxTree(mesh, mesh.topology.dim)
     cells = geometry.compute_colliding_cells(mesh, geometry.compute_collisions(tree, pts), pts)
     local = np.array([len(cells.links(i)) > 0 for i in range(len(pts))], dtype=bool)
-    found = mesh.comm.allreduce(local.astype(np.int8), op=MPI.MAX).astype(bool)
-    return found.reshape(len(z), len(x))
+    found = np.zeros(len(pts), dtype=np.int8)
+    mesh.comm.Allreduce(local.astype(np.int8), found, op=MPI.MAX)  # buffer form: elementwise on arrays
+    return found.astype(bool).reshape(len(z), len(x))
 
 
 class GridSampler:
