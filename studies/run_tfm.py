@@ -173,7 +173,7 @@ def run_scene(scene, out, resume=False, log=print):
                        f"tfm from {t_start:g} s", unit="s simulated",
                        stream=None if comm.rank == 0 else open(os.devnull, "w"))
         log(f"TFM {scene.name}: {cells} cells, {params.element} elements, {dofs} unknowns, dt {params.time.dt:g} s (cut down to "
-            f"{params.time.dt_min:g} s on failure), drag {params.closures.drag}, algebraic granular temperature, "
+            f"{params.time.dt_min:g} s on failure), drag {params.closures.drag}, granular temperature {params.closures.granular_temperature.effect}, "
             f"solids wall {params.solids_wall.effect}, {comm.size} MPI rank(s)")
         snaps = {"next": (math.floor(t_start / o.snapshot_interval + 1e-9) + 1) * o.snapshot_interval,
                  "written": 0, "wall": 0.0}
@@ -228,7 +228,7 @@ def run_scene(scene, out, resume=False, log=print):
         dt_cuts=int(np.sum(cuts)), lu_factorisations=int(solver.factorisations), resumed_from_s=t_start,
         total_wall_s=wall_before + cost.wall_s, total_steps=steps_before + steps,
         wall_split_s={k: round(v, 3) for k, v in timing.items()}, snapshots=snaps["written"],
-        drag=params.closures.drag, granular_temperature="algebraic", solids_wall=params.solids_wall.effect)
+        drag=params.closures.drag, granular_temperature=params.closures.granular_temperature.effect, solids_wall=params.solids_wall.effect)
     if comm.rank == 0:
         results.write_result(ds, out)
         results.write_cost(record, out)
@@ -277,7 +277,10 @@ def _result_dataset(scene, result, comm, cell_sampler, x, z, inside, cells, scen
               "particle_kinetic_energy": s["solids_kinetic_energy"] * scene.geometry.depth}
     attrs = {
         "tfm_model": "planar 2D two-fluid model in (x, z), per unit depth; kinetic energy times geometry.depth",
-        "tfm_granular_temperature": "algebraic (effect granular-temperature-algebraic)",
+        "tfm_granular_temperature": ("transported, DG0 step after each momentum step (effect granular-temperature-pde)"
+                                     if result.solver.transported_theta else
+                                     "algebraic (effect granular-temperature-algebraic)"),
+        "tfm_element": result.solver.params.element,
         "averaging": "solids_velocity_* and granular_temperature phase-weighted <alpha_s f>/<alpha_s> (NaN where "
                      "<alpha_s> < 1e-6); solids_fraction, gas velocity and pressure plain time averages",
         "averaged_time_s": float(result.averaged_time),

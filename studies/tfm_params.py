@@ -5,7 +5,8 @@ with the parameters the scene gave (defaults of studies/effect_catalog.py filled
 
   group (effect_catalog)   scene effect                        tfm.params
   drag                     drag-gidaspow, -ergun, ...          Closures.drag (coupling.drag.DRAG_LAWS)
-  granular-temperature     granular-temperature-algebraic      GranularTemperatureAlgebraic
+  granular-temperature     granular-temperature-pde            GranularTemperaturePDE (tfm.granular_energy_step)
+                           granular-temperature-algebraic      GranularTemperatureAlgebraic
   radial-distribution      radial-distribution-lun             Closures.radial_distribution
   solids-pressure          solids-pressure-lun                 Closures.solids_pressure
   granular-viscosity       viscosity-syamlal-obrien, -gidaspow Closures.granular_viscosity
@@ -32,12 +33,9 @@ cutting failed steps (tfm.solver), not by a CFL number. H0 is particles.bed_heig
 particles.count at particles.static_fraction (studies.derived, as `spoutbed check` prints it).
 
 What the engine cannot do is refused here, before any meshing, as studies.errors.NotAvailable
-(exit 3) naming the scene key: the transported granular temperature (effect
-granular-temperature-pde; the coupled step has only the algebraic balance so far), geometries
-other than the planar pseudo-2D slot (geometry.kind 'axisymmetric' and '3d'), drag laws without a
-definition in coupling.drag. Nothing is ever replaced silently: to run the algebraic balance, the
-scene must say so (``--set effects.granular-temperature-pde=off --set
-effects.granular-temperature-algebraic=on``). Values the engine rejects (e.g. an initial fraction
+(exit 3) naming the scene key: geometries other than the planar pseudo-2D slot (geometry.kind
+'axisymmetric' and '3d'), drag laws without a definition in coupling.drag. Nothing is ever
+replaced silently. Values the engine rejects (e.g. an initial fraction
 above the packing limit) are SceneErrors naming the scene key.
 """
 from __future__ import annotations
@@ -107,12 +105,6 @@ def check_geometry(scene):
 def closures(scene) -> tp.Closures:
     """tp.Closures of the scene's TFM effects (module docstring); NotAvailable for what the engine lacks."""
     effects = for_model(scene.effects, "tfm")
-    if "granular-temperature-pde" in effects:
-        raise NotAvailable("effects.granular-temperature-pde: the coupled TFM step has only the algebraic "
-                           "granular temperature so far (the transported one raises NotImplementedError in "
-                           "tfm.solver); run with --set effects.granular-temperature-pde=off --set "
-                           "effects.granular-temperature-algebraic=on to use the algebraic balance. "
-                           "Nothing was written")
     drag = _in_group(effects, "drag")
     if drag.name not in DRAG_LAWS:
         raise NotAvailable(f"effects.{drag.name}: no definition in coupling.drag (known: "
@@ -129,7 +121,8 @@ def closures(scene) -> tp.Closures:
     bulk = _in_group(effects, "bulk-viscosity")
     return _built(lambda: tp.Closures(
         drag=drag.name,
-        granular_temperature=tp.GranularTemperatureAlgebraic(),
+        granular_temperature=tp.GranularTemperaturePDE() if "granular-temperature-pde" in effects
+        else tp.GranularTemperatureAlgebraic(),
         radial_distribution=_in_group(effects, "radial-distribution").name,
         solids_pressure=_in_group(effects, "solids-pressure").name,
         granular_viscosity=_in_group(effects, "granular-viscosity").name,
@@ -143,8 +136,9 @@ def closures(scene) -> tp.Closures:
 def solids_wall(scene) -> tp.SolidsWall:
     """The solids wall condition of the scene's solids-wall effect.
 
-    With the algebraic granular temperature there is no granular-energy equation, so the
-    Johnson-Jackson wall enters through its shear only (its restitution_wall acts on the energy flux)."""
+    The Johnson-Jackson wall enters the solids momentum through its shear and, with the transported
+    granular temperature, the granular energy through its flux (restitution_wall); with the
+    algebraic balance there is no energy equation and only the shear acts."""
     wall = _in_group(for_model(scene.effects, "tfm"), "solids-wall")
     if wall.name == "wall-johnson-jackson":
         return _built(lambda: tp.WallJohnsonJackson(**wall.values))

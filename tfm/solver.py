@@ -46,7 +46,8 @@ from tfm.closures.johnson_jackson_wall import wall_shear_coefficient
 from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.strain_rate import strain_rate
 from tfm.coupled_forms import coupled_residual, exchange_coefficient, momentum_fraction
-from tfm.params import ELEMENTS, GranularTemperatureAlgebraic, TFMParams, WallJohnsonJackson, WallNoSlip
+from tfm.granular_energy_step import GranularEnergyStep
+from tfm.params import ELEMENTS, GranularTemperaturePDE, TFMParams, WallJohnsonJackson, WallNoSlip
 
 BOUND_TOL = 1e-10
 """A step whose alpha_s leaves [0, alpha_max] by more than this is rejected (dt cut)."""
@@ -73,6 +74,11 @@ algebraic balance has no dissipation left as alpha_s -> 0 (gamma ~ alpha_s^2) wh
 by shear stays ~ alpha_s, so the grid-scale shear between a bed surface and the virtual particles
 above it gave Theta = 0.3-10 m2/s2 at alpha_s = 1e-3..1e-2, whose kinetic pressure (Theta/h per
 unit solids mass, 60-2000 m/s2) blew those cells away (|u_s| 1-6 m/s above a packed bed)."""
+
+INITIAL_THETA = 1e-4
+"""Theta (m2/s2) of the patched bed when Theta is transported: Theta = 0 is a fixed point of the
+balance (every production term carries sqrt(Theta)), so the bed starts with a small agitation, a
+fluctuation speed sqrt(3 Theta) of 1.7 cm/s (the algebraic balance needs none)."""
 
 THETA_FLOOR = 1e-10
 """Added (m2/s2) to the implicit Theta: sqrt(Theta) of the viscosities has a finite derivative at rest."""
@@ -179,9 +185,7 @@ class TFMSolver:
                  newton_max_it=25, gas_wall_slip=False):
         if mesh.topology.dim != 2:
             raise ValueError(f"TFMSolver is planar 2D for now (mesh has dimension {mesh.topology.dim})")
-        if not isinstance(params.closures.granular_temperature, GranularTemperatureAlgebraic):
-            raise NotImplementedError("the coupled solver has only the algebraic granular temperature so far; "
-                                      "use Closures(granular_temperature=GranularTemperatureAlgebraic())")
+        self.transported_theta = isinstance(params.closures.granular_temperature, GranularTemperaturePDE)
         self.mesh, self.facet_tags, self.params = mesh, facet_tags, params
         self.gas_wall_slip = gas_wall_slip
         self.velocity_degree = ELEMENTS[params.element]
@@ -196,7 +200,7 @@ class TFMSolver:
         self.bcs = self._dirichlet_conditions()
         ds = ufl.Measure("ds", domain=mesh, subdomain_data=facet_tags)
         self.ds = ds
-        theta = self._algebraic_theta(implicit=True) if IMPLICIT_THETA else self.theta
+        theta = self.theta if self.transported_theta or not IMPLICIT_THETA else self._algebraic_theta(implicit=True)
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures,
                                     ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
@@ -208,7 +212,13 @@ class TFMSolver:
         self.factorisations = 0
         self._problem = _NewtonProblem(residual, self.w, self.bcs, refresh=self._refresh_factor)
         self._snes = self._make_snes(newton_rtol, newton_atol, newton_max_it)
-        self._theta_expr = fem.Expression(self._algebraic_theta(), self.theta.function_space.element.interpolation_points())
+        if self.transported_theta:
+            self.granular_energy = GranularEnergyStep(self.w, self.w_n, self.theta, self.c, params.closures,
+                                              params.closures.granular_temperature, params.solids_wall, ds,
+                                              ufl.dx(metadata={"quadrature_degree": 2 * self.velocity_degree}))
+        else:
+            self._theta_expr = fem.Expression(self._algebraic_theta(),
+                                              self.theta.function_space.element.interpolation_points())
         self._alpha_dofs = self.W.sub(3).collapse()[1]
 
     # ---- set-up -----------------------------------------------------------------------------
@@ -345,7 +355,7 @@ class TFMSolver:
 
     def patch_bed(self, alpha_s=None, bed_height=None):
         """alpha_s = initial_alpha_s in cells whose centre lies below bed_height (seed 001: 0.65 below
-        0.10 m), 0 above; both phases at rest, p = 0, Theta = 0."""
+        0.10 m), 0 above; both phases at rest, p = 0, Theta = 0 (INITIAL_THETA when transported)."""
         alpha_s = self.params.initial_alpha_s if alpha_s is None else alpha_s
         bed_height = self.params.bed_height if bed_height is None else bed_height
         self.w_n.x.array[:] = 0.0
@@ -355,7 +365,7 @@ class TFMSolver:
         self.w_n.x.array[dofs] = f.x.array
         self.w_n.x.scatter_forward()
         self.w.x.array[:] = self.w_n.x.array
-        self.theta.x.array[:] = 0.0
+        self.theta.x.array[:] = INITIAL_THETA if self.transported_theta else 0.0
 
     def set_alpha(self, func):
         """alpha_s = func(x) (a callable of the (3, n) coordinates, as Function.interpolate)."""
@@ -452,8 +462,12 @@ class TFMSolver:
 
     def _accept(self, dt, iterations, cuts):
         self.t += dt
-        self.w_n.x.array[:] = self.w.x.array
-        self.theta.interpolate(self._theta_expr)
+        if self.transported_theta:  # Theta^(n+1) from the new state, then the new state becomes old
+            self.granular_energy.step()
+            self.w_n.x.array[:] = self.w.x.array
+        else:
+            self.w_n.x.array[:] = self.w.x.array
+            self.theta.interpolate(self._theta_expr)
         self._accepted_in_row += 1
         self.dt = dt
         if cuts == 0 and self._accepted_in_row >= GROW_AFTER and dt < self.params.time.dt:

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import ufl
 from dolfinx import fem, mesh
-from dolfinx.fem.petsc import LinearProblem, NonlinearProblem
+from dolfinx.fem.petsc import NonlinearProblem
 from dolfinx.nls.petsc import NewtonSolver
 from mpi4py import MPI
 from petsc4py import PETSc
@@ -23,9 +23,6 @@ from coupling.cellwise import CellwiseFields
 from dem.verification import record
 from tfm.closures import (algebraic_temperature, frictional_stress, granular_energy, granular_viscosity,
                           johnson_jackson_wall, radial_distribution, solids_pressure, strain_rate)
-from tfm.closures.granular_energy import conductivity_syamlal, dissipation_coefficient
-from tfm.closures.radial_distribution import radial_distribution_lun
-from tfm.granular_energy_equation import granular_energy_form
 from tfm.phase_momentum import gas_stress, phase_continuity_residual, phase_momentum_residual
 from tfm.pressure_stabilisation import pressure_stabilisation, stabilisation_parameter
 from tfm.solids_continuity import SolidsContinuity
@@ -159,32 +156,27 @@ class HaffCooling:
     gas. Seed 001 Eq. 3 reduces to 3/2 alpha_s rho_s dTheta/dt = -D Theta^(3/2), i.e.
     dTheta/dt = -c Theta^(3/2), c = 2 D/(3 alpha_s rho_s) = 8 (1 - e^2) alpha_s g0/(d sqrt(pi)), whose
     exact solution is Theta(t) = Theta_0/(1 + c sqrt(Theta_0) t/2)^2 (Haff, J. Fluid Mech. 134
-    (1983) 401). The equation is tfm/granular_energy_equation.py's form (backward Euler, dissipation
-    linearised about the old Theta) on a 2 x 2 unit square, compiled once; the step is a Constant."""
+    (1983) 401). The scheme is the coupled solver's own granular energy step
+    (tfm/granular_energy_step.py: DG0, backward Euler, dissipation linearised about the old Theta),
+    driven alone on a 2 x 2 box of a TFMSolver whose bed is patched at alpha_s everywhere; the gas
+    is given a negligible density and viscosity (1e-30), so that its drag exchange vanishes."""
 
     def __init__(self, diameter=2.03e-3, density=2380.0, restitution=0.9, alpha_s=0.5, theta_0=0.01,
                  t_end=0.02, alpha_max=0.65):
+        from coupling.rectangle_mesh import tagged_rectangle
+        from tfm.params import Closures, Gas, GranularTemperaturePDE, Particles, TFMParams, WallNoSlip
+        from tfm.solver import TFMSolver
+
         self.d, self.rho_s, self.e, self.alpha_s = diameter, density, restitution, alpha_s
         self.theta_0, self.t_end, self.alpha_max = theta_0, t_end, alpha_max
-        m = mesh.create_unit_square(MPI.COMM_WORLD, 2, 2)
-        V = fem.FunctionSpace(m, ("CG", 1))
-
-        def const(v):
-            return fem.Constant(m, PETSc.ScalarType(v))
-
-        self.dt = const(1.0)
-        a, rho_s, d, e = const(alpha_s), const(density), const(diameter), const(restitution)
-        u_s = fem.Constant(m, PETSc.ScalarType((0.0, 0.0)))
-        self.theta_n = fem.Function(V)
-        g0 = radial_distribution_lun(a, alpha_max)
-        F = granular_energy_form(
-            ufl.TrialFunction(V), ufl.TestFunction(V), self.theta_n, a, a, rho_s, u_s, self.dt,
-            conductivity=conductivity_syamlal(a, rho_s, d, self.theta_n, e, g0),
-            dissipation_coefficient=dissipation_coefficient(a, rho_s, d, e, g0),
-            beta=const(0.0), production=const(0.0))
-        self.theta = fem.Function(V)
-        self.problem = LinearProblem(ufl.lhs(F), ufl.rhs(F), u=self.theta,
-                                     petsc_options={"ksp_type": "preonly", "pc_type": "lu"})
+        m, facet_tags = tagged_rectangle(1.0, 1.0, 2, 2)
+        params = TFMParams(particles=Particles(d=diameter, rho_s=density, e_ss=restitution, alpha_max=alpha_max),
+                           gas=Gas(rho_g=1e-30, mu_g=1e-30),
+                           closures=Closures(granular_temperature=GranularTemperaturePDE()),
+                           solids_wall=WallNoSlip(), element="P1-P1", initial_alpha_s=alpha_s, bed_height=2.0)
+        self.solver = TFMSolver(m, facet_tags, params)
+        self.solver.patch_bed()
+        self.theta = self.solver.theta
 
     def exact(self, t):
         """Haff's law Theta(t) (m2/s2), with g0 of Lun et al. at alpha_s."""
@@ -195,14 +187,13 @@ class HaffCooling:
     def run(self, n_steps):
         """n_steps steps of t_end/n_steps from Theta_0; returns (Theta dofs at t_end, lowest Theta
         seen, number of steps with a Theta < 0)."""
-        self.dt.value = self.t_end / n_steps
-        self.theta_n.x.array[:] = self.theta_0
+        self.solver.c.dt.value = self.t_end / n_steps
+        self.theta.x.array[:] = self.theta_0
         lowest, negative = self.theta_0, 0
         for _ in range(n_steps):
-            self.problem.solve()
+            self.solver.granular_energy.step()
             step_min = float(self.theta.x.array.min())
             lowest, negative = min(lowest, step_min), negative + (step_min < 0.0)
-            self.theta_n.x.array[:] = self.theta.x.array
         return self.theta.x.array.copy(), lowest, negative
 
     def convergence(self, steps=(10, 20, 40, 80, 160)):

@@ -30,13 +30,13 @@ def test_check_derives_count_from_bed_height(capsys):
 
 
 def test_run_tfm_refuses_what_the_engine_lacks(tmp_path, capsys):
-    """The shipped scene asks for the transported granular temperature, which the coupled TFM step
-    does not have yet: exit 3, one line naming the effect and the overrides, nothing written
-    (tests/studies/test_run_tfm.py runs the scene with the algebraic balance)."""
+    """The axisymmetric conical scene needs the axisymmetric TFM, which has not landed: exit 3, one
+    line naming the key, nothing written."""
     out = tmp_path / "run"
-    assert main(["run", "zhao2008-slot", "--model", "tfm", "--out", str(out)]) == 3
+    assert main(["run", "conical", "--model", "tfm", "--out", str(out)]) == 3
     err = capsys.readouterr().err
-    assert "effects.granular-temperature-pde" in err and "Nothing was written" in err and not out.exists()
+    assert "geometry.kind = 'axisymmetric'" in err and "Nothing was written" in err and not out.exists()
+    assert len(err.strip().splitlines()) == 1
 
 
 def test_effects_listing(capsys):

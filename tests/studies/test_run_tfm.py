@@ -23,9 +23,21 @@ TINY = ["--set", "numerics.mesh_ratio=25", "--set", "numerics.inlet_cells=1", "-
         "--set", "outputs.checkpoint_interval=0.001"]
 
 
-def run(out, end_time, *extra):
-    return main(["run", "zhao2008-slot", "--model", "tfm", "--out", str(out), *ALGEBRAIC, *TINY,
+def run(out, end_time, *extra, theta=ALGEBRAIC):
+    return main(["run", "zhao2008-slot", "--model", "tfm", "--out", str(out), *theta, *TINY,
                  "--set", f"numerics.end_time={end_time}", *extra])
+
+
+def test_tiny_run_with_the_scenes_transported_theta(tmp_path):
+    """The shipped scene's own granular temperature (effect granular-temperature-pde): the run
+    records it, and Theta >= 0 in the averaged field (tfm/granular_energy_step.py keeps it so)."""
+    out = tmp_path / "pde"
+    assert run(out, 0.002, theta=[]) == 0
+    ds = read_result(out / "result.nc")
+    assert "granular-temperature-pde" in ds.attrs["tfm_granular_temperature"]
+    assert json.loads((out / "run.json").read_text())["granular_temperature"] == "granular-temperature-pde"
+    theta = ds["granular_temperature"].values
+    assert np.isfinite(theta).any() and np.nanmin(theta) >= 0.0
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,7 @@ from dolfinx import fem
 from coupling.drag import ergun_pressure_gradient
 from meshes import tags
 from rectangles import rectangle_bundle
-from tfm.params import (Closures, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallFreeSlip,
+from tfm.params import (Closures, GranularTemperatureAlgebraic, GranularTemperaturePDE, Inlet, TFMParams, TimeStepping, WallFreeSlip,
                         WallJohnsonJackson, WallNoSlip)
 from tfm.solver import BOUND_TOL, TFMSolver
 
@@ -125,10 +125,11 @@ def test_settling_column_1000_steps_conserves_and_stays_bounded():
     assert hi > 0.55  # the bed compacted
 
 
-def _jet(end_time):
+def _jet(end_time, closures=ALGEBRAIC, element="P2-P1", theta_range=None, alpha_0=0.65):
     box = rectangle_bundle(0.04, 0.08, 4, 8, inlet=True, outlet=True, inlet_width=0.01)
-    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallJohnsonJackson(), inlet=Inlet(velocity=26.68),
-                       time=TimeStepping(dt=5e-4, t_end=10.0), initial_alpha_s=0.65, bed_height=0.05)
+    params = TFMParams(closures=closures, solids_wall=WallJohnsonJackson(), inlet=Inlet(velocity=26.68),
+                       time=TimeStepping(dt=5e-4, t_end=10.0), initial_alpha_s=alpha_0, bed_height=0.05,
+                       element=element)
     solver = TFMSolver(box.mesh, box.facet_tags, params)
     solver.patch_bed()
     volume = solver.alpha_values().sum()
@@ -138,8 +139,12 @@ def _jet(end_time):
         a = solver.alpha_values()
         assert np.all(np.isfinite(solver.w_n.x.array))
         lo, hi = min(lo, a.min()), max(hi, a.max())
-    print(f"\njet on a packed bed to t = {solver.t:.4f} s: alpha_s in [{lo:.2e}, {hi:.6f}], "
-          f"solids volume {solver.alpha_values().sum() / volume:.6f} of the initial")
+        if theta_range is not None:  # lowest anywhere, highest where there are solids
+            theta = solver.theta.x.array
+            theta_range[0] = min(theta_range[0], theta.min())
+            theta_range[1] = max(theta_range[1], theta[a > 0.1].max())
+    print(f"\njet on a packed bed ({element}, {closures.granular_temperature.effect}) to t = {solver.t:.4f} s: "
+          f"alpha_s in [{lo:.2e}, {hi:.6f}], solids volume {solver.alpha_values().sum() / volume:.6f} of the initial")
     return solver, volume, lo, hi
 
 
@@ -151,6 +156,24 @@ def test_packed_start_under_jet_first_steps():
     solver, volume, lo, hi = _jet(0.002)
     assert lo >= -BOUND_TOL and hi <= 0.65 + BOUND_TOL
     assert solver.alpha_values().sum() == pytest.approx(volume, rel=1e-10)
+
+
+def test_jet_with_transported_theta():
+    """The jet column above on P1-P1 with the transported granular temperature
+    (tfm/granular_energy_step.py), from a bed at 0.59 (the Johnson-Jackson pressure there, 2.6 kPa,
+    is of the order of the bed weight; at 0.65 it is the 1.1e12 Pa of the tangent continuation,
+    whose kick gives solids speeds of 600 m/s in the first step and a Theta of 1e4 m2/s2 that
+    empties the box), 20 ms: bounded, solids conserved (none reaches the outlet), Theta >= 0 at every
+    step, and the jet's shear raises Theta in the bed above its start value (INITIAL_THETA)."""
+    from tfm.solver import INITIAL_THETA
+    theta_range = [np.inf, -np.inf]
+    solver, volume, lo, hi = _jet(0.02, Closures(granular_temperature=GranularTemperaturePDE()), "P1-P1",
+                                  theta_range, alpha_0=0.59)
+    print(f"Theta in [{theta_range[0]:.3e} (anywhere), {theta_range[1]:.3e} (alpha_s > 0.1)] m2/s2")
+    assert lo >= -BOUND_TOL and hi <= 0.65 + BOUND_TOL
+    assert solver.alpha_values().sum() == pytest.approx(volume, rel=1e-10)
+    assert theta_range[0] >= 0.0
+    assert theta_range[1] > 2 * INITIAL_THETA
 
 
 @pytest.mark.validate

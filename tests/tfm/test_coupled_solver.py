@@ -1,7 +1,7 @@
 """The coupled TFM step (tfm/solver.py) and its driver (tfm/run.py) on small closed and open columns.
 
 What is checked here, and against what:
-- solids volume in a closed box (both element pairs) is conserved to round-off by the coupled step (exact discrete
+- solids volume in a closed box (both element pairs, algebraic and transported Theta) is conserved to round-off by the coupled step (exact discrete
   identity of the DG0 upwind transport: interior fluxes cancel), with 0 <= alpha_s <= alpha_max up to
   the Newton tolerance (BOUND_TOL = 1e-10) and Theta >= 0 at every step: 30 steps here, the 1000-step
   column is a validate run in test_coupled_physics.py.
@@ -13,15 +13,17 @@ import numpy as np
 import pytest
 
 from rectangles import rectangle_bundle
-from tfm.params import (Closures, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallNoSlip)
+from tfm.params import (Closures, GranularTemperatureAlgebraic, GranularTemperaturePDE, Inlet, TFMParams,
+                        TimeStepping, WallNoSlip)
 from tfm.run import load_checkpoint, run_tfm, sample_on_grid
 from tfm.solver import BOUND_TOL, TFMSolver, TFMStepError
 
 ALGEBRAIC = Closures(granular_temperature=GranularTemperatureAlgebraic())
+TRANSPORTED = Closures(granular_temperature=GranularTemperaturePDE())
 
 
-def settling_params(dt=1e-3, dt_min=1e-7, element="P2-P1"):
-    return TFMParams(closures=ALGEBRAIC, solids_wall=WallNoSlip(), time=TimeStepping(dt=dt, t_end=1.0, dt_min=dt_min),
+def settling_params(dt=1e-3, dt_min=1e-7, element="P2-P1", closures=ALGEBRAIC):
+    return TFMParams(closures=closures, solids_wall=WallNoSlip(), time=TimeStepping(dt=dt, t_end=1.0, dt_min=dt_min),
                      initial_alpha_s=0.4, bed_height=0.03, element=element)
 
 
@@ -30,9 +32,9 @@ def box():
     return rectangle_bundle(0.02, 0.06, 4, 12)
 
 
-@pytest.mark.parametrize("element", ["P2-P1", "P1-P1"])
-def test_closed_box_conserves_solids_and_stays_bounded(box, element):
-    solver = TFMSolver(box.mesh, box.facet_tags, settling_params(element=element))
+@pytest.mark.parametrize("element, closures", [("P2-P1", ALGEBRAIC), ("P1-P1", ALGEBRAIC), ("P1-P1", TRANSPORTED)])
+def test_closed_box_conserves_solids_and_stays_bounded(box, element, closures):
+    solver = TFMSolver(box.mesh, box.facet_tags, settling_params(element=element, closures=closures))
     solver.patch_bed()
     volume = solver.alpha_values().sum()  # uniform crossed mesh: equal cell areas
     lo, hi, theta_lo, drift = 1.0, 0.0, 0.0, 0.0
@@ -42,7 +44,7 @@ def test_closed_box_conserves_solids_and_stays_bounded(box, element):
         lo, hi = min(lo, a.min()), max(hi, a.max())
         theta_lo = min(theta_lo, solver.theta.x.array.min())
         drift = max(drift, abs(a.sum() - volume) / volume)
-    print(f"\n{element}: 30 coupled steps to t = {solver.t:.4f} s: relative solids drift {drift:.1e}, "
+    print(f"\n{element} {closures.granular_temperature.effect}: 30 coupled steps to t = {solver.t:.4f} s: relative solids drift {drift:.1e}, "
           f"alpha_s in [{lo:.2e}, {hi:.5f}], min Theta {theta_lo:.1e}")
     assert drift < 1e-12
     assert lo >= -BOUND_TOL and hi <= 0.65

@@ -4,8 +4,9 @@ A bed at rest (u_s = 0), uniform alpha_s and Theta, no production and no gas: se
 3/2 alpha_s rho_s dTheta/dt = -gamma = -D Theta^(3/2), i.e. dTheta/dt = -c Theta^(3/2) with
 c = 2 D/(3 alpha_s rho_s) = 8 (1 - e^2) alpha_s g0 / (d sqrt(pi)), whose exact solution is
 Theta(t) = Theta_0 / (1 + c sqrt(Theta_0) t / 2)^2 (Haff, J. Fluid Mech. 134 (1983) 401).
-The discrete scheme of tfm/granular_energy_equation.py (backward Euler, dissipation linearised about
-the old Theta) must converge at first order in dt and keep Theta > 0. The set-up is
+The discrete scheme is the coupled solver's granular energy step (tfm/granular_energy_step.py: DG0,
+backward Euler, dissipation linearised about the old Theta); it must converge at first order in dt
+and keep Theta > 0. The set-up is
 tfm.verification.HaffCooling (what `spoutbed verify tfm.granular_temperature_haff` runs).
 """
 import pytest
