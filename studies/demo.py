@@ -15,7 +15,8 @@ COMMON = ["numerics.mesh_ratio=8", "numerics.end_time=0.06", "numerics.average_s
           "outputs.snapshot_interval=0.03", "outputs.checkpoint_interval=0.03"]
 TFM_ONLY = ["effects.granular-temperature-pde=off", "effects.granular-temperature-algebraic=on",
             "numerics.dt_gas=5e-4", "numerics.tfm_initial_fraction=0.55", "operating.ramp_time=0.1"]
-"""What the TFM engine needs today to run the demo (docs/runs/ and the issues say why)."""
+"""The demo's TFM settings: the algebraic granular temperature, an implicit step of 5e-4 s, and a bed
+patched below the packing limit with a ramped jet (docs/tfm.md, "The packed start")."""
 
 
 def demo_overrides(user_overrides):
