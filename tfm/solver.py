@@ -8,7 +8,10 @@ Elements: params.element 'P2-P1' (Taylor-Hood velocities) or 'P1-P1' (PSPG-stabi
 tfm.pressure_stabilisation: 9k instead of 24k unknowns on zhao2008-slot at d_m/d_p = 4, and
 about 5x less work per step). Each step is one nonlinear solve of the backward-Euler system (PETSc SNES, Newton with a
 backtracking line search), with the algebraic granular temperature of the new state inside it
-(IMPLICIT_THETA); Theta is then stored (DG0) for output and the Johnson-Jackson wall. Each Newton
+(IMPLICIT_THETA); Theta is then stored (DG0) for output and the Johnson-Jackson wall. With the
+transported granular temperature (GranularTemperaturePDE) the step uses the Theta of the previous
+step, and each accepted step is followed by one linear DG0 step of the granular energy balance
+(tfm.granular_energy_step) from the new state. Each Newton
 correction solves the assembled Jacobian by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
 true residual: an inexact Newton step) preconditioned by an LU factorisation (MUMPS, pivoting, its
 own fill-reducing ordering) of the Jacobian of an earlier iterate, often of an earlier step. The
