@@ -4,6 +4,12 @@ FASTMATH keeps only flags that cannot hide a NaN or reorder a comparison: fused 
 contraction and reciprocal approximation of divisions. 'nnan'/'ninf' are never used, because the
 integrator must see NaNs to report them.
 
+The particle kernels and the law functions they call use error_model="numpy": a division by zero
+gives inf/NaN (which the integrator's checks report, naming the particle) instead of raising, so
+the law functions cannot raise, the compiler inlines them into the kernel loops and no reference
+counting is done around them (measured here: the Coulomb history spring called out of line with
+refcounts around it cost about 60 ns per contact).
+
 ``dual`` compiles a prange kernel twice: threaded (both cores) and serial. On a small system, or on
 a machine whose other core is busy, waking a thread pool costs more than the work (measured here:
 3-300 us per launch), so below PARALLEL_MIN particles (env SPOUTBED_DEM_PARALLEL_MIN, default 4000), or with one numba
@@ -37,15 +43,16 @@ class Dual:
         return self.pick(args[0].shape[0])(*args)
 
 
-def dual(fastmath=False):
-    """Decorator: Dual(njit(parallel=True)(f), njit(f-copy)) with cache=True."""
+def dual(fastmath=False, **options):
+    """Decorator: Dual(njit(parallel=True)(f), njit(f-copy)) with cache=True (and further njit
+    options, e.g. error_model)."""
     def wrap(func):
-        par = njit(cache=True, parallel=True, fastmath=fastmath)(func)
+        par = njit(cache=True, parallel=True, fastmath=fastmath, **options)(func)
         clone = types.FunctionType(func.__code__, func.__globals__, func.__name__ + "_serial",
                                    func.__defaults__, func.__closure__)
         clone.__qualname__ = func.__qualname__ + "_serial"
         clone.__module__ = func.__module__
         clone.__doc__ = func.__doc__
-        ser = njit(cache=True, fastmath=fastmath)(clone)
+        ser = njit(cache=True, fastmath=fastmath, **options)(clone)
         return Dual(par, ser)
     return wrap

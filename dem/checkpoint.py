@@ -9,7 +9,9 @@ import numpy as np
 from dem.state import ParticleState
 from meshes.atomic import atomic_path
 
-_OPTIONAL = ("external_f", "external_tq")   # present when external (gas) forces were set
+# present when external (gas) forces were set; "list" ("half") in checkpoints of the half list
+# (older checkpoints hold the full list, converted on restart)
+_OPTIONAL = ("external_f", "external_tq", "list")
 _HISTORY = ("nbr", "nn", "hist", "bridge", "wnbr", "wnn", "whist", "phist", "xref", "builds", "f", "tq")
 
 

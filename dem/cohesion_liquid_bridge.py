@@ -6,7 +6,7 @@ from numba import njit
 from dem._jit import FASTMATH
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def willett_force(gap, r_mean, gamma_cos, volume):
     """Attractive capillary force (N), Willett et al. 2000 (Langmuir 16:9396, Eq. 15 closed form):
     F = 2 pi R gamma cos(theta) / (1 + 1.05 S sqrt(R/V) + 2.5 S^2 R/V), S = max(gap, 0),

@@ -15,7 +15,7 @@ from numba import njit
 from dem._jit import FASTMATH
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def hertz_normal(delta, vn, m_star, r_star, e_star, g_star, c):
     """Returns (fn, k_t, gamma_t): fn = (4/3) E* sqrt(R* delta) delta + c sqrt(m* S_n) vn,
     S_n = 2 E* sqrt(R* delta); k_t = S_t = 8 G* sqrt(R* delta); gamma_t = c sqrt(m* S_t)."""

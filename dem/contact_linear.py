@@ -19,7 +19,7 @@ def linear_damping_factor(eta: float) -> float:
     return -2.0 * ln / math.sqrt(math.pi ** 2 + ln ** 2)
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def linear_normal(delta, vn, m12, k, g, kt_ratio, gt_ratio):
     """Seed 001 Eq. 11: fn = K delta + gamma vn with gamma = g sqrt(m12 K) (Eqs. 13-16,
     g from linear_damping_factor). Tangential: k_t = kt_ratio K, gamma_t = gt_ratio gamma."""
@@ -27,7 +27,7 @@ def linear_normal(delta, vn, m12, k, g, kt_ratio, gt_ratio):
     return k * delta + gamma * vn, kt_ratio * k, gt_ratio * gamma
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def hooke_normal(delta, vn, m12, kn, kt, gn, gt, per_mass):
     """Seed 003 Eq. 5 (normal part): fn = k_n delta + gamma_n vn; gamma_n, gamma_t in kg/s, or
     multiplied by m12 when per_mass != 0 (LIGGGHTS hooke/stiffness convention)."""

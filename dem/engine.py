@@ -2,23 +2,37 @@
 
 ``Simulation(config, x)`` validates the step (dem.timestep), refuses initial overlaps beyond
 config.overlap_threshold, builds the kernels for the configuration's effects only
-(dem.kernel_factory) and advances by velocity Verlet (dem.integrator).
-After every first half step it checks for NaN/escaped particles (raises naming step and particle,
-before anything is written) and removes particles above the outlet (counted, never lost silently).
+(dem.kernel_factory) and advances by velocity Verlet (dem.integrator's scheme). The steps run
+inside one compiled call (``advance`` of the kernel module), which returns to Python only to rebuild
+the neighbour list, to remove particles above the outlet, to report a bad particle, for a callback
+or a checkpoint. After every drift it checks for NaN/escaped particles (raises naming step and
+particle, before anything is written) and removes particles above the outlet (counted, never lost
+silently).
 """
 from __future__ import annotations
 
 
+import numba
 import numpy as np
 
-from dem import integrator, kernel_factory, param_vectors
+from dem import kernel_factory, param_vectors
 from dem.errors import EscapedParticleError, NonFiniteError, OverlapError
-from dem.neighbour_cells import NeighbourList
+from dem.neighbour_cells import NeighbourList, chunk_count
 from dem.overlap import find_overlaps
 from dem.params import DEMConfig
 from dem.state import ParticleState
 from dem.timestep import check_time_step
 from dem.walls import distance_to_walls, triangle_data
+
+
+def plane_mask(phist: np.ndarray) -> np.ndarray:
+    """Bit b of row i: particle i's spring with plane b is not zero (planes 62 and up share bit 62)
+    - the planes whose contact may have to be reset (derived, so checkpoints need not hold it)."""
+    n, planes = phist.shape[0], phist.shape[1]
+    mask = np.zeros(n, dtype=np.int64)
+    for p in range(planes):
+        mask |= np.where(np.any(phist[:, p] != 0.0, axis=1), np.int64(1) << min(p, 62), 0)
+    return mask
 
 
 class Simulation:
@@ -60,7 +74,10 @@ class Simulation:
         self.skin = config.skin
         self.sort_every = 10
         self.nlist = NeighbourList(n, reach, config.cohesion is not None, self.tris.shape[0])
+        self._no_ext = np.zeros((0, 3))
+        self._wscr = np.zeros((0, 0, 7))
         self.phist = np.zeros((n, self.planes.shape[0], 3))
+        self.pmask = np.zeros(n, dtype=np.int64)
         self._update_inertia()
         xref = None
         if history is not None:
@@ -104,7 +121,7 @@ class Simulation:
 
     def _check_overlaps(self):
         thr = self.config.overlap_threshold
-        pairs = find_overlaps(self.x, self.radius, self.nlist.nbr, self.nlist.nn, thr)
+        pairs = find_overlaps(self.x, self.radius, self.nlist.nbr, self.nlist.start, thr)
         msgs = []
         if pairs.shape[0]:
             show = ", ".join(f"({self.ids[a]}, {self.ids[b]}) by {o * 100:.1f}%" for a, b, o in
@@ -112,7 +129,7 @@ class Simulation:
             msgs.append(f"{pairs.shape[0]} particle pairs overlap more than {thr * 100:g}% of the smaller "
                         f"radius: {show}")
         if self.planes.shape[0] or self.tris.shape[0]:
-            dist = distance_to_walls(self.x, self.config.walls)
+            dist = distance_to_walls(self.x, self.config.walls, within=float(self.radius.max()))
             deep = np.flatnonzero(dist < self.radius * (1.0 - thr))
             if deep.size:
                 show = ", ".join(f"{self.ids[i]} ({(1 - dist[i] / self.radius[i]) * 100:.1f}%)" for i in deep[:8])
@@ -123,31 +140,44 @@ class Simulation:
 
     def _restore_history(self, history):
         """Put the saved neighbour lists, contact history and list reference positions back as they
-        were (restart continues bit for bit); an incompatible history is rebuilt around instead."""
-        nl = self.nlist
+        were (restart continues bit for bit)."""
         n = self.x.shape[0]
-        if history["nbr"].shape[0] != n or history["nn"].shape[0] != n:
-            raise ValueError(f"restart: history is for {history['nbr'].shape[0]} particles, state has {n}")
-        nl.nbr, nl.nn, nl.hist = history["nbr"], history["nn"], history["hist"]
-        nl.capacity = nl.nbr.shape[1]
-        if nl.cohesion:
-            nl.bridge = history["bridge"]
-        if self.tris.shape[0]:
-            nl.wnbr, nl.wnn, nl.whist = history["wnbr"], history["wnn"], history["whist"]
-            nl.wcap = nl.wnbr.shape[1]
-        nl.builds = int(history.get("builds", 1))
+        if history["nn"].shape[0] != n:
+            raise ValueError(f"restart: history is for {history['nn'].shape[0]} particles, state has {n}")
+        self.nlist.restore(history, self.tris.shape[0])
         self.phist = np.ascontiguousarray(history["phist"])
+        self.pmask = plane_mask(self.phist)
         return history.get("xref")
 
     # ------------------------------------------------------------------ the loop
-    def _forces(self):
+    def _kernel_args(self):
+        """The arrays of the force kernel, in its argument order (after the plan is current)."""
+        nl = self._plan()
+        ef = self._external["f"]
+        et = self._external["tq"]
+        return (self.x, self.v, self.w, self.radius, self.mass, self.inertia, nl.nbr, nl.start, nl.hist,
+                nl.bridge, self.planes, self.phist, self.pmask, self.tris, self.tnorm, nl.wnbr, nl.wnn, nl.whist,
+                self._wscr, self.pp, self.pw, self.g[0], self.g[1], self.g[2], self.dt, self.f, self.tq,
+                nl.bounds, nl.hlen, nl.hf, nl.ht, self._no_ext if ef is None else ef,
+                self._no_ext if et is None else et)
+
+    def _plan(self) -> NeighbourList:
+        """The chunk plan of the threaded kernels, renewed after a build or a renumbering."""
         nl = self.nlist
-        self.k.forces(self.x, self.v, self.w, self.radius, self.mass, self.inertia, nl.nbr, nl.nn, nl.hist,
-                      nl.bridge, self.planes, self.phist, self.tris, self.tnorm, nl.wnbr, nl.wnn, nl.whist,
-                      self.pp, self.pw, self.g[0], self.g[1], self.g[2], self.dt, self.f, self.tq)
-        for name, extra in self._external.items():
-            if extra is not None:
-                getattr(self, name)[:] += extra
+        k = chunk_count(self.x.shape[0])
+        if not nl.planned or nl.bounds.shape[0] != k + 1:
+            nl.plan(k)
+        if self._wscr.shape[0] != k or self._wscr.shape[1] != nl.wcap:
+            self._wscr = np.zeros((k, nl.wcap, 7))
+        return nl
+
+    def _pick(self, dual):
+        return dual.serial if numba.get_num_threads() == 1 or self.nlist.bounds.shape[0] <= 2 else dual.parallel
+
+    def _forces(self):
+        """f and tq at the current positions and velocities (gravity, contacts, walls, external)."""
+        args = self._kernel_args()
+        self._pick(self.k.forces)(*args)
 
     def _report_bad(self):
         xv = np.hstack([self.x, self.v, self.w])
@@ -165,7 +195,7 @@ class Simulation:
             f"(x = {self.x[i].tolist()}, v = {self.v[i].tolist()}); {outside.size} particles outside. "
             f"The run stopped before writing anything; the last checkpoint is intact.")
 
-    _PARTICLE_ARRAYS = ("x", "v", "w", "f", "tq", "xref", "radius", "mass", "ids", "phist")
+    _PARTICLE_ARRAYS = ("x", "v", "w", "f", "tq", "xref", "radius", "mass", "ids", "phist", "pmask")
 
     def _permute(self, index: np.ndarray) -> None:
         """Renumber particles: new p is old index[p] (unlisted particles are dropped)."""
@@ -194,37 +224,44 @@ class Simulation:
 
     def run(self, nsteps: int, checkpoint_every: int | None = None, checkpoint_path=None, callback=None) -> int:
         """Advance nsteps steps; returns how many particles left through the outlet meanwhile.
-        With checkpoint_every and checkpoint_path, saves an atomic checkpoint every so many steps."""
-        dt = self.dt
-        rotation = self.flags.rotation
+        With checkpoint_every and checkpoint_path, saves an atomic checkpoint every so many steps;
+        callback(sim), if given, is called after every step.
+
+        The steps run in the compiled ``advance``; it comes back here after a drift that needs
+        Python (a bad particle: raise; particles above the outlet: remove; a displacement beyond
+        half the skin: rebuild), then continues with that step's forces ("drifted")."""
         half2 = (0.5 * self.skin) ** 2
         gone = 0
-        for _ in range(int(nsteps)):
-            if rotation:
-                disp2, bad, above = integrator.first_half_rot(self.x, self.v, self.w, self.f, self.tq,
-                                                              self.inv_mass, self.inv_inertia, dt, self.xref,
-                                                              self.lo, self.hi, self.outlet_z)
-            else:
-                disp2, bad, above = integrator.first_half(self.x, self.v, self.f, self.inv_mass, dt, self.xref,
-                                                          self.lo, self.hi, self.outlet_z)
-            self.step_count += 1
-            self.time += dt
-            if bad:
-                self._report_bad()
-            rebuild = disp2 > half2
-            if above:
-                gone += self._remove_above_outlet()
-                rebuild = True
-            if rebuild and self.x.shape[0]:
-                self._rebuild()
-            self._forces()
-            if rotation:
-                integrator.second_half_rot(self.v, self.w, self.f, self.tq, self.inv_mass, self.inv_inertia, dt)
-            else:
-                integrator.second_half(self.v, self.f, self.inv_mass, dt)
+        left = int(nsteps)
+        drifted = 0
+        every = int(checkpoint_every) if checkpoint_every and checkpoint_path is not None else 0
+        while left > 0 or drifted:
+            # new steps this call may start; a step in progress (drifted) is finished first
+            chunk = left
+            if callback is not None:
+                chunk = 0 if drifted else min(chunk, 1)
+            if every:
+                to_mark = every - self.step_count % every
+                chunk = min(chunk, to_mark % every if drifted else to_mark)
+            args = self._kernel_args()           # first: it renews the chunk plan that _pick looks at
+            done, drifted, _, bad, above = self._pick(self.k.advance)(
+                chunk, drifted, self.inv_mass, self.inv_inertia, self.xref, self.lo, self.hi, self.outlet_z,
+                half2, *args)
+            self.step_count += done
+            for _ in range(done):
+                self.time += self.dt
+            left -= done
+            if drifted:
+                if bad:
+                    self._report_bad()
+                if above:
+                    gone += self._remove_above_outlet()
+                if self.x.shape[0]:
+                    self._rebuild()
+                continue
             if callback is not None:
                 callback(self)
-            if checkpoint_every and checkpoint_path is not None and self.step_count % checkpoint_every == 0:
+            if every and self.step_count % every == 0:
                 from dem.checkpoint import save_checkpoint
                 save_checkpoint(checkpoint_path, self)
         return gone
@@ -261,7 +298,8 @@ class Simulation:
 
     def contacts_per_particle(self) -> float:
         from dem.overlap import count_contacts
-        return count_contacts(self.x, self.radius, self.nlist.nbr, self.nlist.nn) / max(self.n, 1)
+        # the half list holds each touching pair once; each counts for both its particles
+        return 2.0 * count_contacts(self.x, self.radius, self.nlist.nbr, self.nlist.start) / max(self.n, 1)
 
     def state(self) -> ParticleState:
         return ParticleState(x=self.x.copy(), v=self.v.copy(), w=self.w.copy(), radius=self.radius.copy(),
@@ -270,12 +308,10 @@ class Simulation:
 
     def history(self) -> dict:
         """Everything besides the state that a bit-for-bit restart needs; the external force and
-        torque arrays only when they are set."""
-        nl = self.nlist
+        torque arrays only when they are set. The arrays are the simulation's own (no copies):
+        save or copy them before the simulation runs on."""
         ext = {"external_" + k: a for k, a in self._external.items() if a is not None}
-        return {**ext, "nbr": nl.nbr, "nn": nl.nn, "hist": nl.hist, "bridge": nl.bridge, "wnbr": nl.wnbr,
-                "wnn": nl.wnn, "whist": nl.whist, "phist": self.phist, "xref": self.xref,
-                "builds": np.int64(nl.builds), "f": self.f, "tq": self.tq}
+        return {**ext, **self.nlist.history(), "phist": self.phist, "xref": self.xref, "f": self.f, "tq": self.tq}
 
     @classmethod
     def from_state(cls, config: DEMConfig, state: ParticleState, history=None) -> "Simulation":

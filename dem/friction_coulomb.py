@@ -7,14 +7,15 @@ from numba import njit
 from dem._jit import FASTMATH
 
 
-@njit(cache=True, fastmath=FASTMATH)
-def coulomb_history(h, i, k, nx, ny, nz, vtx, vty, vtz, dt, kt, gt, mu, fn):
-    """Update the spring xi = h[i, k, :3] and return the tangential force on i.
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
+def coulomb_history(sx, sy, sz, nx, ny, nz, vtx, vty, vtz, dt, kt, gt, mu, fn):
+    """Advance the spring xi = (sx, sy, sz) of one contact; returns (F_t, new xi): the tangential
+    force on the particle and the spring to store.
 
     xi is first rotated into the current tangent plane (magnitude kept), then xi += v_t dt,
     F_t = -k_t xi - gamma_t v_t; if |F_t| > mu |F_n| it is scaled to mu |F_n| and the spring
-    reset to xi = -(F_t + gamma_t v_t)/k_t, so sliding stores no extra energy."""
-    sx, sy, sz = h[i, k, 0], h[i, k, 1], h[i, k, 2]
+    reset to xi = -(F_t + gamma_t v_t)/k_t, so sliding stores no extra energy.
+    Scalars in and out (no array argument), so that the compiler inlines it into the kernels."""
     mag2 = sx * sx + sy * sy + sz * sz
     if mag2 > 0.0:
         sn = sx * nx + sy * ny + sz * nz
@@ -44,7 +45,4 @@ def coulomb_history(h, i, k, nx, ny, nz, vtx, vty, vtz, dt, kt, gt, mu, fn):
             sx = -(ftx + gt * vtx) / kt
             sy = -(fty + gt * vty) / kt
             sz = -(ftz + gt * vtz) / kt
-    h[i, k, 0] = sx
-    h[i, k, 1] = sy
-    h[i, k, 2] = sz
-    return ftx, fty, ftz
+    return ftx, fty, ftz, sx, sy, sz

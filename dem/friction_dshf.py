@@ -6,7 +6,7 @@ from numba import njit
 from dem._jit import FASTMATH
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def dshf_mu(vr, mu_stick, mu_glide, mu_limit, v_glide, v_limit, slope_limit):
     """Friction coefficient mu_f(v_r), seed 001:
     Eq. 18 (v_r <= v_glide): mu_stick + (mu_stick - mu_glide)(v_r/v_glide - 2) v_r/v_glide;
@@ -22,7 +22,7 @@ def dshf_mu(vr, mu_stick, mu_glide, mu_limit, v_glide, v_limit, slope_limit):
     return mu_glide * (1.0 + v_ratio) / (1.0 + (mu_glide / mu_limit) * v_ratio)
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def dshf_force(vtx, vty, vtz, fn, m_t, dt, mu_stick, mu_glide, mu_limit, v_glide, v_limit, slope_limit):
     """Seed 001 Eq. 17: F_t = -mu_f(|v_t|) |F_n| v_t/|v_t|, capped at m_t |v_t|/dt (the force that
     stops the slip of a contact of tangential effective mass m_t within one step)."""

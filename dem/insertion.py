@@ -72,7 +72,7 @@ def insert_random(radii, lo, hi, walls=None, inside=None, seed=0, gap=0.0, max_r
             cand = cand[np.asarray(inside(cand), dtype=bool)]
         if walls is not None and (walls.planes.shape[0] or walls.triangles.shape[0]):
             from dem.walls import distance_to_walls
-            cand = cand[distance_to_walls(cand, walls) >= rmax + gap]
+            cand = cand[distance_to_walls(cand, walls, within=rmax + gap) >= rmax + gap]
         k = _rsa(np.ascontiguousarray(cand), radii, k, glo, inv_cell, dims, head, nxt, pos, gap)
         if k >= n:
             return pos

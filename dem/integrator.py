@@ -1,11 +1,15 @@
-"""Velocity Verlet (symplectic, second order) for translation and rotation.
+"""Velocity Verlet (symplectic, second order) for translation and rotation: the reference kicks.
 
 Per step: v(t+dt/2) = v + dt/2 F(t)/m; x(t+dt) = x + dt v(t+dt/2); F(t+dt) from x(t+dt) and
 v(t+dt/2) (velocity-dependent contact terms use the half-step velocity, as in LAMMPS' nve);
 v(t+dt) = v(t+dt/2) + dt/2 F(t+dt)/m. Angular velocity the same with T/I (spheres, I = 2/5 m r^2;
 orientation is not tracked: spheres need none). Gravity is part of F (in the force kernel).
 Without rotation the translational functions run and w is never touched; with rotation the fused
-*_rot functions advance both in one pass (one thread launch instead of two).
+*_rot functions advance both in one pass.
+The engine runs these same kicks, in the same order, inside its compiled step loop
+(``advance`` in dem/kernel_template.py: many steps per call, no Python per step);
+tests/dem/test_chunks.py checks that the two agree bit for bit. These functions stay as the
+readable reference and for callers that step by hand.
 No fastmath here: NaNs must stay visible to the checks.
 """
 import math

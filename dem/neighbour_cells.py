@@ -1,17 +1,32 @@
-"""O(N) neighbour search: a cell list feeding a full Verlet list with skin, and the triangle candidates.
+"""O(N) neighbour search: a cell list feeding a half Verlet list with skin, and the triangle candidates.
 
-Pairs (i, j) with |x_i - x_j| < r_i + r_j + reach are listed for both i and j (a full list), so the
-force kernel can run one thread per particle with no scatter. Every slot carries its contact history
-(tangential spring and, with cohesion, the bridge flag); on a rebuild the new list looks each partner
-up in the particle's old slots and carries the history across. Rebuild when the largest displacement
-since the last build exceeds skin/2 (then no pair can have come into contact unseen).
+Each pair (i, j) with |x_i - x_j| < r_i + r_j + reach is listed once, in the row of its lower index
+(j > i, a half list, as LAMMPS/LIGGGHTS' newton pair lists): the force kernel computes every contact
+once and gives the partner the opposite force. Rows are stored compressed (CSR): the partners of
+particle i are nbr[start[i]:start[i+1]], each slot with its contact history hist[e] (the tangential
+spring of the row's particle) and, with cohesion, its bridge flag bridge[e]; no padding, so a step
+streams only the pairs there are (a padded list of 17 slots per particle cost 30 % more at 64k).
+On a rebuild each new pair looks itself up in the old rows of both its particles (after a
+renumbering the pair may have changed rows: the spring, stored from the other side, then changes
+sign) and carries the history across; pairs in contact come first in their row. Rebuild when the
+largest displacement since the last build exceeds skin/2 (then no pair can have come into contact
+unseen).
+
+Threads without races: ``plan_chunks`` cuts the particles into K contiguous chunks of about equal work
+(one per core). A chunk writes the forces of its own particles directly; the reaction on a partner in
+a later chunk goes into the chunk's halo buffer, added in before the next kick (see
+dem.kernel_template). K depends only on N and the machine's core count, not on the number of threads
+running, so a run gives the same figures on one thread or on all.
 """
+
+import os
 
 import numpy as np
 from numba import njit, prange
 
-from dem._jit import dual
-from dem.geometry import closest_point_triangle
+from dem._jit import PARALLEL_MIN, dual
+from dem.geometry import closest_point
+from dem.wall_grid import grid_cell, triangle_grid
 
 
 @njit(cache=True)
@@ -41,98 +56,204 @@ def bin_particles(x, lo, inv_cell, dims):
 
 
 @dual()
-def build_pairs(x, rad, reach, lo, inv_cell, dims, start, order,
-                old_nbr, old_nn, old_hist, old_bridge, nbr, nn, hist, bridge):
-    """Full neighbour list into nbr/nn (capacity nbr.shape[1]) with history carried from the old
-    list. Returns the largest number of neighbours any particle has (> capacity: grow and redo)."""
+def find_pairs(x, rad, reach, lo, inv_cell, dims, start, order, tmp, cnt):
+    """Partners j > i of every particle i (|x_i - x_j| < r_i + r_j + reach) into the rows of tmp
+    (width = capacity); cnt[i] their number (it may exceed the capacity: grow and redo). The grid
+    (lo, inv_cell, dims) must have a layer of empty cells all round (``padded_grid``), so that the
+    3 x 3 neighbour rows of a cell need no bounds test; each row of 3 cells is one contiguous run of
+    ``order``. Returns the largest count."""
     n = x.shape[0]
-    cap = nbr.shape[1]
-    has_bridge = bridge.shape[0] > 0
+    cap = tmp.shape[1]
+    last = cap - 1
+    d0 = dims[0]
+    d01 = dims[0] * dims[1]
     most = 0
     for i in prange(n):
-        c0 = min(max(int((x[i, 0] - lo[0]) * inv_cell), 0), dims[0] - 1)
-        c1 = min(max(int((x[i, 1] - lo[1]) * inv_cell), 0), dims[1] - 1)
-        c2 = min(max(int((x[i, 2] - lo[2]) * inv_cell), 0), dims[2] - 1)
-        cnt = 0
-        # carry history only if this particle has any (most free particles have none)
-        carry = False
-        for o in range(old_nn[i]):
-            if old_hist[i, o, 0] != 0.0 or old_hist[i, o, 1] != 0.0 or old_hist[i, o, 2] != 0.0:
-                carry = True
-                break
-            if has_bridge and old_bridge[i, o] != 0:
-                carry = True
-                break
-        for a2 in range(max(c2 - 1, 0), min(c2 + 2, dims[2])):
-            for a1 in range(max(c1 - 1, 0), min(c1 + 2, dims[1])):
-                for a0 in range(max(c0 - 1, 0), min(c0 + 2, dims[0])):
-                    c = (a2 * dims[1] + a1) * dims[0] + a0
-                    for s in range(start[c], start[c + 1]):
-                        j = order[s]
-                        if j == i:
-                            continue
-                        dx = x[j, 0] - x[i, 0]
-                        dy = x[j, 1] - x[i, 1]
-                        dz = x[j, 2] - x[i, 2]
-                        cut = rad[i] + rad[j] + reach
-                        if dx * dx + dy * dy + dz * dz < cut * cut:
-                            if cnt < cap:
-                                nbr[i, cnt] = j
-                                h0, h1, h2 = 0.0, 0.0, 0.0
-                                b = 0
-                                if carry:
-                                    for o in range(old_nn[i]):
-                                        if old_nbr[i, o] == j:
-                                            h0, h1, h2 = old_hist[i, o, 0], old_hist[i, o, 1], old_hist[i, o, 2]
-                                            if has_bridge:
-                                                b = old_bridge[i, o]
-                                            break
-                                hist[i, cnt, 0] = h0
-                                hist[i, cnt, 1] = h1
-                                hist[i, cnt, 2] = h2
-                                if has_bridge:
-                                    bridge[i, cnt] = b
-                            cnt += 1
-        nn[i] = min(cnt, cap)
-        most = max(most, cnt)
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        ri = rad[i] + reach
+        c0 = min(max(int((xi0 - lo[0]) * inv_cell), 1), dims[0] - 2)
+        c1 = min(max(int((xi1 - lo[1]) * inv_cell), 1), dims[1] - 2)
+        c2 = min(max(int((xi2 - lo[2]) * inv_cell), 1), dims[2] - 2)
+        c_ = 0
+        for r in range(9):
+            c = (c2 - 1 + r // 3) * d01 + (c1 - 1 + r % 3) * d0 + c0
+            for s in range(start[c - 1], start[c + 2]):
+                j = order[s]
+                dx = x[j, 0] - xi0
+                dy = x[j, 1] - xi1
+                dz = x[j, 2] - xi2
+                cut = ri + rad[j]
+                # few candidates are partners (under 10 %): a branch that is mostly not taken
+                if (j > i) & (dx * dx + dy * dy + dz * dz < cut * cut):
+                    # beyond the capacity the last slot is overwritten; the count says so
+                    tmp[i, min(c_, last)] = j
+                    c_ += 1
+        cnt[i] = c_
+        most = max(most, c_)
     return most
 
 
 @dual()
-def build_triangle_candidates(x, rad, reach, tris, centre, tri_radius, old_w, old_wn, old_h, wnbr, wnn, whist):
-    """Triangles closer than r_i + reach to particle i (bounding-sphere test first, then the exact
-    closest point), with history carried.
-    Returns the largest candidate count (> capacity: grow and redo)."""
+def fill_rows(x, rad, tmp, nstart, old_start, old_nbr, old_hist, old_bridge, nbr, hist, bridge):
+    """The CSR rows (nbr, hist, bridge at nstart) of the partners in tmp, each pair's history taken
+    from the old rows of both its particles (old rows hold partners in the current numbering; a
+    pair found in the partner's old row takes the spring with the opposite sign); pairs in contact
+    first in their row (the force kernel's contact test then changes its outcome once per row
+    rather than at random: fewer mispredicted branches)."""
     n = x.shape[0]
-    nt = centre.shape[0]
+    n_old = old_start.shape[0] - 1
+    has_bridge = bridge.shape[0] > 0 and old_bridge.shape[0] > 0
+    # which old rows hold any history at all (most rows of a loose system hold none)
+    carry = np.zeros(n, dtype=np.bool_)
+    for i in prange(min(n, n_old)):
+        for o in range(old_start[i], old_start[i + 1]):
+            if old_hist[o, 0] != 0.0 or old_hist[o, 1] != 0.0 or old_hist[o, 2] != 0.0:
+                carry[i] = True
+                break
+            if has_bridge and old_bridge[o] != 0:
+                carry[i] = True
+                break
+    for i in prange(n):
+        e0 = nstart[i]
+        m = nstart[i + 1] - e0
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        p = 0
+        for k in range(m):
+            j = tmp[i, k]
+            h0, h1, h2 = 0.0, 0.0, 0.0
+            b = 0
+            found = False
+            if carry[i]:
+                for o in range(old_start[i], old_start[i + 1]):
+                    if old_nbr[o] == j:
+                        h0, h1, h2 = old_hist[o, 0], old_hist[o, 1], old_hist[o, 2]
+                        if has_bridge:
+                            b = old_bridge[o]
+                        found = True
+                        break
+            if not found and carry[j]:
+                for o in range(old_start[j], old_start[j + 1]):
+                    if old_nbr[o] == i:
+                        h0, h1, h2 = -old_hist[o, 0], -old_hist[o, 1], -old_hist[o, 2]
+                        if has_bridge:
+                            b = old_bridge[o]
+                        break
+            dx = x[j, 0] - xi0
+            dy = x[j, 1] - xi1
+            dz = x[j, 2] - xi2
+            rs = rad[i] + rad[j]
+            slot = e0 + k
+            if dx * dx + dy * dy + dz * dz < rs * rs:
+                # the pair goes to slot e0 + p; the pair there (not touching) moves to slot e0 + k
+                q_ = e0 + p
+                if p != k:
+                    nbr[slot] = nbr[q_]
+                    hist[slot, 0] = hist[q_, 0]
+                    hist[slot, 1] = hist[q_, 1]
+                    hist[slot, 2] = hist[q_, 2]
+                    if has_bridge:
+                        bridge[slot] = bridge[q_]
+                slot = q_
+                p += 1
+            nbr[slot] = j
+            hist[slot, 0] = h0
+            hist[slot, 1] = h1
+            hist[slot, 2] = h2
+            if bridge.shape[0] > 0:
+                bridge[slot] = b
+
+
+def padded_grid(x: np.ndarray, cell: float):
+    """grid_for with one layer of empty cells all round (for build_pairs)."""
+    lo, inv_cell, dims = grid_for(x, cell)
+    return lo - 1.0 / inv_cell, inv_cell, dims + 2
+
+
+@dual()
+def build_triangle_candidates(x, rad, reach, tris, centre, tri_radius, glo, ginv, gdims, gstart, gitems,
+                              old_w, old_wn, old_h, wnbr, wnn, whist):
+    """Triangles closer than r_i + reach to particle i: those the wall grid (dem.wall_grid, margin
+    >= r_max + reach) lists for the particle's cell, bounding-sphere test first, then the exact
+    closest point; history carried. Returns the largest candidate count (> capacity: grow and redo)."""
+    n = x.shape[0]
     cap = wnbr.shape[1]
     hw = whist.shape[2]
     most = 0
     for i in prange(n):
         cnt = 0
-        for t in range(nt):
-            dx = centre[t, 0] - x[i, 0]
-            dy = centre[t, 1] - x[i, 1]
-            dz = centre[t, 2] - x[i, 2]
-            cut = rad[i] + reach + tri_radius[t]
-            if dx * dx + dy * dy + dz * dz < cut * cut:
-                qx, qy, qz, _ = closest_point_triangle(x[i, 0], x[i, 1], x[i, 2], tris[t])
-                near = rad[i] + reach
-                if (qx - x[i, 0]) ** 2 + (qy - x[i, 1]) ** 2 + (qz - x[i, 2]) ** 2 >= near * near:
-                    continue
-                if cnt < cap:
-                    wnbr[i, cnt] = t
-                    for q in range(hw):
-                        whist[i, cnt, q] = 0.0
-                    for o in range(old_wn[i]):
-                        if old_w[i, o] == t:
-                            for q in range(hw):
-                                whist[i, cnt, q] = old_h[i, o, q]
-                            break
-                cnt += 1
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        g = grid_cell(xi0, xi1, xi2, glo, ginv, gdims)
+        if g >= 0:
+            for s in range(gstart[g], gstart[g + 1]):
+                t = gitems[s]
+                dx = centre[t, 0] - xi0
+                dy = centre[t, 1] - xi1
+                dz = centre[t, 2] - xi2
+                cut = rad[i] + reach + tri_radius[t]
+                if dx * dx + dy * dy + dz * dz < cut * cut:
+                    qx, qy, qz, _ = closest_point(xi0, xi1, xi2, tris[t, 0, 0], tris[t, 0, 1], tris[t, 0, 2],
+                                                  tris[t, 1, 0], tris[t, 1, 1], tris[t, 1, 2], tris[t, 2, 0],
+                                                  tris[t, 2, 1], tris[t, 2, 2])
+                    near = rad[i] + reach
+                    if (qx - xi0) ** 2 + (qy - xi1) ** 2 + (qz - xi2) ** 2 >= near * near:
+                        continue
+                    if cnt < cap:
+                        wnbr[i, cnt] = t
+                        for q in range(hw):
+                            whist[i, cnt, q] = 0.0
+                        for o in range(old_wn[i]):
+                            if old_w[i, o] == t:
+                                for q in range(hw):
+                                    whist[i, cnt, q] = old_h[i, o, q]
+                                break
+                    cnt += 1
         wnn[i] = min(cnt, cap)
         most = max(most, cnt)
     return most
+
+
+@njit(cache=True)
+def plan_chunks(nstart, nbr, wnn, k, bounds, hlen):
+    """Cut particles 0..N-1 into k contiguous chunks of about equal work (2 + partners + 4 per
+    triangle candidate each): bounds (k+1,) chunk c is bounds[c]:bounds[c+1]. hlen[c]: how many
+    particles after the chunk its pairs reach (the halo its reactions go to); hlen[k-1] = 0.
+    Returns max(hlen)."""
+    n = nstart.shape[0] - 1
+    total = 0.0
+    for i in range(n):
+        total += 2.0 + (nstart[i + 1] - nstart[i]) + 4.0 * wnn[i]
+    bounds[0] = 0
+    acc = 0.0
+    c = 1
+    for i in range(n):
+        acc += 2.0 + (nstart[i + 1] - nstart[i]) + 4.0 * wnn[i]
+        while c < k and acc >= total * c / k:
+            bounds[c] = i + 1
+            c += 1
+    while c <= k:
+        bounds[c] = n
+        c += 1
+    bounds[k] = n
+    most = 0
+    for c in range(k):
+        b = bounds[c + 1]
+        far = 0
+        for e in range(nstart[bounds[c]], nstart[b]):
+            o = nbr[e] - b + 1
+            if o > far:
+                far = o
+        hlen[c] = far
+        most = max(most, far)
+    return most
+
+
+def chunk_count(n: int) -> int:
+    """Chunks of the force kernel: one per core of the machine from PARALLEL_MIN particles on
+    (independent of how many threads run them), else 1; at least 2000 particles a chunk, so that
+    the halos stay a small part of each chunk on machines with many cores."""
+    if n < PARALLEL_MIN:
+        return 1
+    return max(1, min(os.cpu_count() or 1, 64, n // 2000))
 
 
 def grid_for(x: np.ndarray, cell: float, max_cells: int = 50_000_000):
@@ -149,21 +270,42 @@ def grid_for(x: np.ndarray, cell: float, max_cells: int = 50_000_000):
 
 
 class NeighbourList:
-    """Owns the pair list, its history, and the triangle candidate list of one particle set."""
+    """Owns the half pair list (CSR: start, nbr, hist, bridge), the triangle candidate list of one
+    particle set, and the chunk plan of the threaded force kernel (bounds, hlen, halo buffers)."""
 
-    def __init__(self, n: int, reach: float, cohesion: bool, n_tri: int, capacity: int = 16):
+    def __init__(self, n: int, reach: float, cohesion: bool, n_tri: int, capacity: int = 8):
         self.reach = float(reach)
-        self.capacity = capacity
+        self.capacity = max(int(capacity), 1)        # width of the search rows (grows as needed)
         self.cohesion = cohesion
-        self.nbr = np.zeros((n, capacity), dtype=np.int32)
-        self.nn = np.zeros(n, dtype=np.int32)
-        self.hist = np.zeros((n, capacity, 3))
-        self.bridge = np.zeros((n, capacity) if cohesion else (0, 0), dtype=np.uint8)
+        self.start = np.zeros(n + 1, dtype=np.int64)
+        self.nbr = np.zeros(0, dtype=np.uint32)
+        self.hist = np.zeros((0, 3))
+        self.bridge = np.zeros(0, dtype=np.uint8)
         self.wcap = 8 if n_tri else 0
-        self.wnbr = np.zeros((n, self.wcap), dtype=np.int32)
-        self.wnn = np.zeros(n, dtype=np.int32)
+        self.wnbr = np.zeros((n, self.wcap), dtype=np.uint32)
+        self.wnn = np.zeros(n, dtype=np.uint32)
         self.whist = np.zeros((n, self.wcap, 4))
         self.builds = 0
+        self._grid = None           # dem.wall_grid.TriangleGrid of the triangle walls (built on first use)
+        self._grid_tris = None
+        self._tmp = None            # search rows of the last build
+        self._own = None            # the buffers behind nbr/hist/bridge (built lists are views of them)
+        self._spare = None          # the previous build's buffers, reused by the next build
+        self._wspare = None
+        self.planned = False
+        self.bounds = np.array([0, n], dtype=np.int64)
+        self.hlen = np.zeros(1, dtype=np.int64)
+        self.hf = np.zeros((1, 0, 3))
+        self.ht = np.zeros((1, 0, 3))
+
+    @property
+    def nn(self) -> np.ndarray:
+        """Partners of each particle (the row lengths)."""
+        return np.diff(self.start).astype(np.uint32)
+
+    def row(self, i: int) -> slice:
+        """The slots of particle i's partners."""
+        return slice(int(self.start[i]), int(self.start[i + 1]))
 
     def take(self, keep: np.ndarray) -> None:
         """Keep only the particles selected by the boolean mask (after outlet removal)."""
@@ -171,19 +313,60 @@ class NeighbourList:
 
     def permute(self, old_index: np.ndarray, n_old: int) -> None:
         """Renumber: new particle p is old particle old_index[p] (particles not listed are dropped).
-        Slot partners are remapped (dropped partners become -1); rebuild before the next force call."""
+        Rows move with their particles and partners are renumbered (dropped partners get an index
+        no particle has; a pair may now sit in the row of its higher index, which the next build
+        handles); rebuild before the next force call."""
+        old_index = np.asarray(old_index, dtype=np.int64)
         new_of_old = -np.ones(n_old, dtype=np.int64)
         new_of_old[old_index] = np.arange(old_index.size)
-        self.nn = np.ascontiguousarray(self.nn[old_index])
-        rows = self.nbr[old_index]
-        used = np.arange(rows.shape[1])[None, :] < self.nn[:, None]
-        self.nbr = np.ascontiguousarray(np.where(used, new_of_old[np.where(used, rows, 0)], -1).astype(np.int32))
-        self.hist = np.ascontiguousarray(self.hist[old_index])
-        if self.cohesion:
-            self.bridge = np.ascontiguousarray(self.bridge[old_index])
+        counts = np.diff(self.start)[old_index]
+        start = np.zeros(old_index.size + 1, dtype=np.int64)
+        np.cumsum(counts, out=start[1:])
+        slots = np.repeat(self.start[old_index] - start[:-1], counts) + np.arange(int(start[-1]))
+        partners = self.nbr[slots].astype(np.int64)
+        valid = partners < n_old
+        renamed = np.where(valid, new_of_old[np.where(valid, partners, 0)], -1)
+        self.start = start
+        self.nbr = np.ascontiguousarray(renamed.astype(np.uint32))
+        self.hist = np.ascontiguousarray(self.hist[slots])
+        self.bridge = np.ascontiguousarray(self.bridge[slots]) if self.bridge.shape[0] else self.bridge
         self.wnbr = np.ascontiguousarray(self.wnbr[old_index])
         self.wnn = np.ascontiguousarray(self.wnn[old_index])
         self.whist = np.ascontiguousarray(self.whist[old_index])
+        self._own = self._spare = self._wspare = None
+        self.planned = False
+
+    def restore(self, history: dict, n_tri: int) -> None:
+        """Lists and history as saved by dem.engine.Simulation.history() ('list': 'csr'); checkpoints
+        of the earlier padded lists are converted: the padded half list ('list': 'half') and the
+        full list (each pair in both rows; no 'list' entry), whose row of the lower index keeps
+        the pair."""
+        kind = str(np.asarray(history["list"]).reshape(-1)[0]) if "list" in history else "full"
+        nbr, nn, hist = np.asarray(history["nbr"]), np.asarray(history["nn"]), np.asarray(history["hist"])
+        bridge = np.asarray(history["bridge"])
+        if kind != "csr":
+            nbr, nn, hist, bridge = _padded_to_csr(nbr, nn, hist, bridge if self.cohesion else None,
+                                                   half=kind == "half")
+        self.start = np.zeros(nn.shape[0] + 1, dtype=np.int64)
+        np.cumsum(nn, out=self.start[1:])
+        self.nbr = np.ascontiguousarray(nbr, dtype=np.uint32).reshape(-1)
+        self.hist = np.ascontiguousarray(hist, dtype=np.float64).reshape(-1, 3)
+        self.bridge = (np.ascontiguousarray(bridge, dtype=np.uint8).reshape(-1) if self.cohesion
+                       else np.zeros(0, dtype=np.uint8))
+        if n_tri:
+            self.wnbr = np.ascontiguousarray(history["wnbr"], dtype=np.uint32)
+            self.wnn = np.ascontiguousarray(history["wnn"], dtype=np.uint32)
+            self.whist = np.ascontiguousarray(history["whist"], dtype=np.float64)
+            self.wcap = self.wnbr.shape[1]
+        self.builds = int(history.get("builds", 1))
+        self._own = self._spare = self._wspare = None
+        self.planned = False
+
+    def history(self) -> dict:
+        """The lists as dem.checkpoint saves them (arrays are the list's own: copy to keep)."""
+        return {"nbr": self.nbr, "nn": self.nn, "hist": self.hist, "bridge": self.bridge,
+                "wnbr": self.wnbr, "wnn": self.wnn, "whist": self.whist, "builds": np.int64(self.builds),
+                "list": np.str_("csr")}
 
     def spatial_order(self, x: np.ndarray, rad: np.ndarray) -> np.ndarray:
         """Cell-sorted particle order (for renumbering particles so neighbours sit close in memory)."""
@@ -192,32 +375,85 @@ class NeighbourList:
         _, order = bin_particles(x, lo, inv_cell, dims)
         return order
 
+    def _csr_arrays(self, e: int):
+        sp = self._spare
+        if sp is not None and sp[0].shape[0] >= e:
+            return sp[0][:e], sp[1][:e], sp[2][:e] if sp[2].shape[0] else sp[2], sp
+        size = int(e * 1.2) + 64
+        full = (np.empty(size, dtype=np.uint32), np.empty((size, 3)),
+                np.empty(size if self.cohesion else 0, dtype=np.uint8))
+        return full[0][:e], full[1][:e], full[2][:e] if self.cohesion else full[2], full
+
+    def _warrays(self, n):
+        sp = self._wspare
+        if sp is not None and sp[0].shape == (n, self.wcap):
+            return sp
+        return (np.empty((n, self.wcap), dtype=np.uint32), np.empty(n, dtype=np.uint32),
+                np.empty((n, self.wcap, 4)))
+
     def build(self, x: np.ndarray, rad: np.ndarray, tris: np.ndarray, tri_centre: np.ndarray,
               tri_radius: np.ndarray) -> None:
         n = x.shape[0]
         cell = 2.0 * float(rad.max()) + self.reach
-        lo, inv_cell, dims = grid_for(x, cell)
+        lo, inv_cell, dims = padded_grid(x, cell)
         start, order = bin_particles(x, lo, inv_cell, dims)
+        cnt = np.empty(n, dtype=np.int64)
         while True:
-            nbr = np.empty((n, self.capacity), dtype=np.int32)
-            nn = np.empty(n, dtype=np.int32)
-            hist = np.empty((n, self.capacity, 3))
-            bridge = np.empty((n, self.capacity) if self.cohesion else (0, 0), dtype=np.uint8)
-            most = build_pairs(x, rad, self.reach, lo, inv_cell, dims, start, order,
-                               self.nbr, self.nn, self.hist, self.bridge, nbr, nn, hist, bridge)
+            if self._tmp is None or self._tmp.shape != (n, self.capacity):
+                self._tmp = np.empty((n, self.capacity), dtype=np.uint32)
+            most = find_pairs(x, rad, self.reach, lo, inv_cell, dims, start, order, self._tmp, cnt)
             if most <= self.capacity:
                 break
             self.capacity = int(most * 1.25) + 1
-        self.nbr, self.nn, self.hist, self.bridge = nbr, nn, hist, bridge
+        nstart = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(cnt, out=nstart[1:])
+        nbr, hist, bridge, full = self._csr_arrays(int(nstart[-1]))
+        fill_rows(x, rad, self._tmp, nstart, self.start, self.nbr, self.hist, self.bridge, nbr, hist, bridge)
+        self._spare = self._own
+        self._own = full
+        self.start, self.nbr, self.hist, self.bridge = nstart, nbr, hist, bridge
         if tri_centre.shape[0]:
+            margin = float(rad.max()) + self.reach
+            gr = self._grid
+            if gr is None or gr.margin < margin or self._grid_tris is not tris:
+                gr = self._grid = triangle_grid(tris, margin, 2.0 * margin)
+                self._grid_tris = tris
             while True:
-                wnbr = np.empty((n, self.wcap), dtype=np.int32)
-                wnn = np.empty(n, dtype=np.int32)
-                whist = np.empty((n, self.wcap, 4))
-                most = build_triangle_candidates(x, rad, self.reach, tris, tri_centre, tri_radius,
+                wnbr, wnn, whist = self._warrays(n)
+                most = build_triangle_candidates(x, rad, self.reach, tris, tri_centre, tri_radius, gr.lo,
+                                                 gr.inv_cell, gr.dims, gr.start, gr.items,
                                                  self.wnbr, self.wnn, self.whist, wnbr, wnn, whist)
                 if most <= self.wcap:
                     break
+                self._wspare = None
                 self.wcap = int(most * 1.25) + 1
+            self._wspare = (self.wnbr, self.wnn, self.whist)
             self.wnbr, self.wnn, self.whist = wnbr, wnn, whist
         self.builds += 1
+        self.planned = False
+
+    def plan(self, k: int) -> None:
+        """Chunk plan of the force kernel for k chunks (after every build or renumbering)."""
+        n = self.start.shape[0] - 1
+        bounds = np.empty(k + 1, dtype=np.int64)
+        hlen = np.zeros(k, dtype=np.int64)
+        most = plan_chunks(self.start, self.nbr, self.wnn, k, bounds, hlen) if n else 0
+        if n == 0:
+            bounds[:] = 0
+        self.bounds, self.hlen = bounds, hlen
+        if self.hf.shape[0] != k or self.hf.shape[1] < most:
+            size = int(most * 1.2) + 16 if k > 1 else 0
+            self.hf = np.zeros((k, size, 3))
+            self.ht = np.zeros((k, size, 3))
+        self.planned = True
+
+
+def _padded_to_csr(nbr, nn, hist, bridge, half):
+    """A padded list (rows of nbr (n, cap) with nn used slots) -> CSR (nbr, nn, hist, bridge);
+    a full list (half=False) keeps only the partners j > i."""
+    n, cap = nbr.shape
+    used = np.arange(cap)[None, :] < nn[:, None]
+    keep = used if half else used & (nbr.astype(np.int64) > np.arange(n)[:, None])
+    counts = keep.sum(axis=1).astype(np.uint32)
+    out_bridge = bridge[keep] if bridge is not None else np.zeros(0, dtype=np.uint8)
+    return nbr[keep], counts, hist[keep], out_bridge

@@ -6,12 +6,13 @@ from numba import njit
 
 
 @njit(cache=True)
-def find_overlaps(x, rad, nbr, nn, threshold):
-    """Pairs (i < j) whose overlap exceeds threshold * min(r_i, r_j): rows (i, j, overlap/min r)."""
+def find_overlaps(x, rad, nbr, start, threshold):
+    """Pairs (i < j) of the CSR list (partners of i: nbr[start[i]:start[i+1]]) whose overlap exceeds
+    threshold * min(r_i, r_j): rows (i, j, overlap/min r)."""
     out = []
     for i in range(x.shape[0]):
-        for k in range(nn[i]):
-            j = nbr[i, k]
+        for k in range(start[i], start[i + 1]):
+            j = nbr[k]
             if j <= i:
                 continue
             d = math.sqrt((x[j, 0] - x[i, 0]) ** 2 + (x[j, 1] - x[i, 1]) ** 2 + (x[j, 2] - x[i, 2]) ** 2)
@@ -25,12 +26,12 @@ def find_overlaps(x, rad, nbr, nn, threshold):
 
 
 @njit(cache=True)
-def count_contacts(x, rad, nbr, nn):
-    """Number of touching pairs counted from both sides (sum over particles of their contacts)."""
+def count_contacts(x, rad, nbr, start):
+    """Number of touching pairs in the CSR list (a half list holds each pair once)."""
     c = 0
     for i in range(x.shape[0]):
-        for k in range(nn[i]):
-            j = nbr[i, k]
+        for k in range(start[i], start[i + 1]):
+            j = nbr[k]
             d2 = (x[j, 0] - x[i, 0]) ** 2 + (x[j, 1] - x[i, 1]) ** 2 + (x[j, 2] - x[i, 2]) ** 2
             if d2 < (rad[i] + rad[j]) ** 2:
                 c += 1

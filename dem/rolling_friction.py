@@ -7,7 +7,7 @@ from numba import njit
 from dem._jit import FASTMATH
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def rolling_torque(wx, wy, wz, fn, r_eff, inertia_eff, mu_r, dt):
     """M_r = -mu_r R* |F_n| w_rel/|w_rel| on particle i (w_rel = w_i - w_j), capped at
     inertia_eff |w_rel|/dt so that it can stop, but never reverse, the relative rolling in a step."""

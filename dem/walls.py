@@ -124,13 +124,24 @@ def polygon_contains(points2d, segments, query2d) -> np.ndarray:
     return inside
 
 
-def distance_to_walls(x: np.ndarray, walls: Walls) -> np.ndarray:
-    """Smallest distance (m) from each point to any wall (signed for planes; vectorised numpy)."""
+def distance_to_walls(x: np.ndarray, walls: Walls, within: float | None = None) -> np.ndarray:
+    """Smallest distance (m) from each point to any wall (signed for planes; vectorised numpy).
+    With ``within`` (m), distances to triangles are exact only up to ``within`` (beyond it, some value
+    above ``within``): enough for "is any wall closer than ...", and O(N) through dem.wall_grid."""
     x = np.asarray(x, float).reshape(-1, 3)
     best = np.full(x.shape[0], np.inf)
     for row in walls.planes:
         best = np.minimum(best, (x - row[:3]) @ row[3:])
     if walls.triangles.shape[0]:
-        from dem.wall_distance import min_triangle_distance
-        best = np.minimum(best, min_triangle_distance(np.ascontiguousarray(x), walls.triangles))
+        xc = np.ascontiguousarray(x)
+        if within is None:
+            from dem.wall_distance import min_triangle_distance
+            best = np.minimum(best, min_triangle_distance(xc, walls.triangles))
+        else:
+            from dem.wall_distance import near_triangle_distance
+            from dem.wall_grid import triangle_grid
+            margin = float(within)
+            g = triangle_grid(walls.triangles, margin, max(2.0 * margin, 1e-6))
+            best = np.minimum(best, near_triangle_distance(xc, walls.triangles, g.lo, g.inv_cell, g.dims,
+                                                           g.start, g.items))
     return best

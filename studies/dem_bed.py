@@ -69,9 +69,10 @@ def settling_step(scene):
 def _inside(scene, r):
     """Mask of candidate points at least one radius inside the column (slot: |x| test; cone: radius)."""
     geo, g = geometry_of(scene), scene.geometry
+    # width_at/diameter_at take arrays (one call per batch of candidates, not one per point)
     if g.family == "slot":
-        return lambda p: np.abs(p[:, 0]) <= 0.5 * np.vectorize(geo.width_at)(p[:, 2]) - r
-    return lambda p: np.hypot(p[:, 0], p[:, 1]) <= 0.5 * np.vectorize(geo.diameter_at)(p[:, 2]) - r
+        return lambda p: np.abs(p[:, 0]) <= 0.5 * np.asarray(geo.width_at(p[:, 2])) - r
+    return lambda p: np.hypot(p[:, 0], p[:, 1]) <= 0.5 * np.asarray(geo.diameter_at(p[:, 2])) - r
 
 
 def insert(scene, cfg, seed=0):
@@ -90,7 +91,7 @@ def insert(scene, cfg, seed=0):
 
 def cross_section_fn(scene):
     from .derived import cross_section
-    return np.vectorize(lambda z: cross_section(scene, max(float(z), 0.0)))
+    return lambda z: cross_section(scene, np.maximum(z, 0.0))
 
 
 def measure(scene, sim):

@@ -24,18 +24,18 @@ def particle_volume(d):
 
 
 def cross_section(scene, z):
-    """Horizontal cross-section area of the column at height z (m2); z >= 0."""
+    """Horizontal cross-section area of the column at height z (m2); z >= 0, a number or an array
+    (one call for all heights: the geometry's width_at/diameter_at take arrays)."""
     geo, g = geometry_of(scene), scene.geometry
     if g.family == "slot":
-        return geo.width_at(z) * g.depth
-    return math.pi / 4.0 * geo.diameter_at(z) ** 2
+        return np.asarray(geo.width_at(z)) * g.depth
+    return math.pi / 4.0 * np.asarray(geo.diameter_at(z)) ** 2
 
 
 def volume_below(scene, height, n=4001):
     """Column volume between the inlet plane and `height` (m3), by the trapezoid rule on n points."""
     z = np.linspace(0.0, height, n)
-    a = np.array([cross_section(scene, zi) for zi in z])
-    return float(np.trapz(a, z))
+    return float(np.trapz(cross_section(scene, z), z))
 
 
 def bed_height_for(scene, count, fraction):
