@@ -27,6 +27,8 @@ stabilisation, WALL no-slip or slip (penalty on u.n). 2D planar meshes (x-z).
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import ufl
 from dolfinx import fem, mesh as dmesh
@@ -35,61 +37,153 @@ from dolfinx.fem.petsc import (apply_lifting, assemble_matrix, assemble_vector, 
 from mpi4py import MPI
 from petsc4py import PETSc
 
+from coupling import fast_assembly
+from coupling import interpolate as ip
 from coupling.params import GasParams
 from meshes.tags import INLET, OUTLET, WALL
+
+
+# Relative residual (to the right-hand side) at which the iterative solvers stop. The algebraic
+# error they leave is then about 1e-9 of the solution per solve (measured against LU on
+# zhao2008-slot) and a few 1e-8 after 40 steps of the test against LU (limit 1e-7): five orders
+# below the splitting and discretisation errors of the step (O(dt), O(h^2) on cells of 4 d_p).
+# 1e-10 cost one (GMRES) and two to three (CG) more iterations per solve for a digit the scheme
+# cannot use; 1e-8 would leave 1.6e-7 after those 40 steps.
+RTOL = {"gmres": 1e-9, "cg": 1e-9}
 
 
 def _solver(comm, A, kind):
     """A PETSc KSP for one system of the fractional step.
 
-    "lu": direct (MUMPS), for the small P1 pressure system; "cg": conjugate gradients with Jacobi
-    for the velocity correction, a mass matrix weighted by rho eps/dt + beta (symmetric positive
-    definite, condition number of the mass matrix, a few iterations); "gmres": GMRES with block
-    Jacobi / ILU(0) for the predictor, whose matrix is dominated by rho eps/dt + beta at the
-    gas steps used here. The iterative solvers start from the previous solution and stop at a
-    relative residual of 1e-10 (their results agree with LU to that level, tested).
+    "lu": direct (MUMPS), the reference for the velocity systems; "cholesky": PETSc's own sparse
+    Cholesky (nested-dissection ordering) for the small symmetric positive definite P1 pressure
+    system, whose operator changes every step (eps, beta): a factorisation each step, four to
+    five times cheaper than MUMPS at this size (about 1,300 dofs), same solution to round-off;
+    "cg": conjugate gradients with Jacobi for the velocity correction, a mass matrix weighted by
+    rho eps/dt + beta (symmetric positive definite, condition number of the mass matrix, a few
+    iterations; per component in serial runs, _ComponentwiseMass); "gmres": GMRES with symmetric
+    SOR (one local sweep each way, omega = 1) for the predictor, whose matrix is dominated by
+    rho eps/dt + beta at the gas steps used here. SOR
+    needs no set-up, where the block Jacobi / ILU(0) used before refactorised the reassembled
+    matrix every step: on zhao2008-slot at 1 s, the same 9 iterations in 60% of the time. The
+    iterative solvers start from the previous solution (the correction from u*) and stop at the
+    relative residual ``RTOL`` (their results agree with LU to 1e-7 after 40 steps, tested).
     """
     ksp = PETSc.KSP().create(comm)
     ksp.setOperators(A)
     pc = ksp.getPC()
-    if kind == "lu":
+    if kind in ("lu", "cholesky"):
         ksp.setType("preonly")
-        pc.setType("lu")
-        pc.setFactorSolverType("mumps")
+        if kind == "lu":
+            pc.setType("lu")
+            pc.setFactorSolverType("mumps")
+        else:
+            pc.setType("cholesky")
+            pc.setFactorSolverType("petsc")
+            pc.setFactorOrdering("nd")
         return ksp
     ksp.setType("cg" if kind == "cg" else "gmres")
-    pc.setType("jacobi" if kind == "cg" else "bjacobi")
-    ksp.setTolerances(rtol=1e-10, atol=1e-30, max_it=1000)
+    pc.setType("jacobi" if kind == "cg" else "sor")
+    ksp.setTolerances(rtol=RTOL[kind], atol=1e-30, max_it=1000)
     ksp.setInitialGuessNonzero(True)
     return ksp
 
 
 class _Linear:
-    """One linear step: bilinear and linear forms compiled once, matrix reassembled each call."""
+    """One linear step: bilinear and linear forms compiled once, matrix reassembled each call.
 
-    def __init__(self, a, L, bcs, target, kind="lu"):
+    ``fast``: matrix and right-hand side are reassembled by coupling.fast_assembly (the same FFCx
+    kernels called from numba into CSR and vector arrays, equal to dolfinx's to round-off) where
+    the forms allow it (serial runs); otherwise, and always for the direct reference solver, by
+    dolfinx, into PETSc's blocked format (BAIJ, 2x2 blocks of the vector P2 space) for the
+    iterative velocity systems: the same matrix, inserted in half the time of AIJ.
+    """
+
+    def __init__(self, a, L, bcs, target, kind="lu", fast=False):
         self.a, self.L, self.bcs, self.target = fem.form(a), fem.form(L), bcs, target
-        self.A = create_matrix(self.a)
+        self.fast = fast_assembly.FastMatrix(self.a, bcs) if fast and fast_assembly.supported(self.a) else None
+        self.fast_b = (fast_assembly.FastVector(self.L, self.fast, bcs)
+                       if self.fast is not None and fast_assembly.supported_linear(self.L) else None)
+        if self.fast is not None:
+            self.A = self.fast.A
+        else:
+            blocked = kind in ("gmres", "cg") and target.function_space.dofmap.index_map_bs > 1
+            self.A = create_matrix(self.a, "baij" if blocked else None)
         self.b = create_vector(self.L)
         self.ksp = _solver(target.function_space.mesh.comm, self.A, kind)
+        self.assemble_s, self.solve_s, self.iterations = 0.0, 0.0, 0   # totals over the calls
 
     def solve(self):
         """Assemble A and b (with Dirichlet lifting) and solve into ``target``."""
-        self.A.zeroEntries()
-        assemble_matrix(self.A, self.a, bcs=self.bcs)
-        self.A.assemble()
-        with self.b.localForm() as loc:
-            loc.set(0.0)
-        assemble_vector(self.b, self.L)
-        apply_lifting(self.b, [self.a], [self.bcs])
+        t0 = time.perf_counter()
+        if self.fast is not None:
+            self.fast.assemble()
+        else:
+            self.A.zeroEntries()
+            assemble_matrix(self.A, self.a, bcs=self.bcs)
+            self.A.assemble()
+        if self.fast_b is not None:
+            with self.b.localForm() as loc:
+                self.fast_b.assemble(loc.array_w)   # with the lifting of self.fast's element matrices
+        else:
+            with self.b.localForm() as loc:
+                loc.set(0.0)
+            assemble_vector(self.b, self.L)
+            apply_lifting(self.b, [self.a], [self.bcs])
         self.b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
         set_bc(self.b, self.bcs)
+        t1 = time.perf_counter()
         self.ksp.solve(self.b, self.target.vector)
+        self.assemble_s += t1 - t0
+        self.solve_s += time.perf_counter() - t1
+        self.iterations += self.ksp.getIterationNumber()
         if self.ksp.getConvergedReason() < 0:
             raise FloatingPointError(f"gas: linear solver {self.ksp.getType()} did not converge "
                                      f"(reason {self.ksp.getConvergedReason()}, {self.ksp.getIterationNumber()} "
                                      "iterations)")
         self.target.x.scatter_forward()
+
+
+class _ComponentwiseMass:
+    """The velocity correction A u = A u* - c_p grad phi (L2 projection with the weight
+    A = rho eps/dt + beta) solved per component: its vector matrix is the scalar weighted mass
+    matrix times the 2x2 identity, so one scalar matrix (P2: 36 entries per cell instead of 144)
+    and one CG solve per component give the same u as the vector system. ``a`` is the scalar
+    bilinear form on V.sub(0)'s collapsed space, ``L`` the vector right-hand side on V; the
+    solves start from u* and stop at RTOL["cg"] (coupling.fast_assembly assembles both)."""
+
+    def __init__(self, a, L, V, target):
+        self.a, self.L, self.bcs, self.target = fem.form(a), fem.form(L), [], target
+        self.fast = fast_assembly.FastMatrix(self.a, [])
+        self.fast_b = fast_assembly.FastVector(self.L)
+        self.A = self.fast.A
+        self.b = create_vector(self.L)
+        self.ksp = _solver(V.mesh.comm, self.A, "cg")
+        self.maps = [np.asarray(V.sub(k).collapse()[1], dtype=np.int64) for k in range(V.num_sub_spaces)]
+        self.b_k, self.x_k = self.A.createVecLeft(), self.A.createVecRight()
+        self.assemble_s, self.solve_s, self.iterations = 0.0, 0.0, 0
+
+    def solve(self):
+        """Assemble, then solve each component into ``target`` (which holds u* on entry)."""
+        t0 = time.perf_counter()
+        self.fast.assemble()
+        with self.b.localForm() as loc:
+            b = self.fast_b.assemble(loc.array_w)
+        t1 = time.perf_counter()
+        u = self.target.x.array
+        for dofs in self.maps:
+            self.b_k.array[:] = b[dofs]
+            self.x_k.array[:] = u[dofs]
+            self.ksp.solve(self.b_k, self.x_k)
+            self.iterations += self.ksp.getIterationNumber()
+            if self.ksp.getConvergedReason() < 0:
+                raise FloatingPointError(f"gas: linear solver cg did not converge (reason "
+                                         f"{self.ksp.getConvergedReason()}, "
+                                         f"{self.ksp.getIterationNumber()} iterations)")
+            u[dofs] = self.x_k.array
+        self.target.x.scatter_forward()
+        self.assemble_s += t1 - t0
+        self.solve_s += time.perf_counter() - t1
 
 
 def inlet_normal(msh, facet_tags):
@@ -138,10 +232,9 @@ class VansGas:
         self.z_out = outlet_height(msh, facet_tags)
         self._boundary_conditions(facet_tags)
         self._forms(facet_tags)
-        self._cfl_expr = fem.Expression(ufl.sqrt(ufl.dot(self.u, self.u)) * self.dt / ufl.CellDiameter(msh),
-                                        self.D0.element.interpolation_points())
-        self._cfl = fem.Function(self.D0)
+        self._cfl_setup()
         self.time, self.steps, self.last_cfl = 0.0, 0, 0.0
+        self.step_s = 0.0   # wall seconds inside step(), for split()
         self.set_hydrostatic_pressure()
 
     # ------------------------------------------------------------------ setup
@@ -212,8 +305,9 @@ class VansGas:
             F += tau_s * ufl.inner(residual, ufl.dot(ufl.grad(v), u_n)) * dx
         if prm.wall == "slip":
             F += prm.wall_penalty * mu * eps / h * ufl.dot(u, n) * ufl.dot(v, n) * ds(WALL)
+        fast = prm.linear_solver == "iterative"
         self.predictor = _Linear(ufl.lhs(F), ufl.rhs(F), self.bcs_u, self.u_star,
-                                 "gmres" if prm.linear_solver == "iterative" else "lu")
+                                 "gmres" if prm.linear_solver == "iterative" else "lu", fast=fast)
 
         # 2. pressure increment
         A_coef = rho * eps / dt + beta
@@ -221,12 +315,30 @@ class VansGas:
         L_p = (ufl.inner(eps * self.u_star, ufl.grad(q)) * ufl.dx
                - eps * ufl.dot(self.u_star, n) * q * ds(INLET)
                - (eps - eps_n) / dt * q * ufl.dx)
-        self.pressure = _Linear(a_p, L_p, self.bcs_p, self.phi)
+        self.pressure = _Linear(a_p, L_p, self.bcs_p, self.phi, "cholesky", fast=fast)
 
         # 3. velocity correction
-        a_c = A_coef * ufl.inner(u, v) * dx
         L_c = A_coef * ufl.inner(self.u_star, v) * dx - c_p * ufl.inner(ufl.grad(self.phi), v) * dx
-        self.correction = _Linear(a_c, L_c, [], self.u, "cg" if prm.linear_solver == "iterative" else "lu")
+        if fast and msh.comm.size == 1:
+            # the weighted mass matrix is the same for both components: solved per component on
+            # the scalar space (a quarter of the matrix entries, half of the CG work)
+            S, _ = self.V.sub(0).collapse()
+            w, z = ufl.TrialFunction(S), ufl.TestFunction(S)
+            self.correction = _ComponentwiseMass(A_coef * w * z * dx, L_c, self.V, self.u)
+        else:
+            a_c = A_coef * ufl.inner(u, v) * dx
+            self.correction = _Linear(a_c, L_c, [], self.u, "cg" if fast else "lu", fast=fast)
+
+    def _cfl_setup(self):
+        """What ``cfl()`` needs: per cell the velocity dofs, 1/h (h = UFL's CellDiameter, the
+        longest edge of the triangle) and the centroid (the DG0 interpolation point)."""
+        msh = self.mesh
+        n_cells = msh.topology.index_map(2).size_local
+        gdm = msh.geometry.dofmap.array.reshape(-1, 3)[:n_cells]
+        X = msh.geometry.x[gdm][:, :, :2]
+        h = np.max([np.linalg.norm(X[:, i] - X[:, j], axis=1) for i, j in ((0, 1), (0, 2), (1, 2))], axis=0)
+        self._inv_h = np.ascontiguousarray(1.0 / h)
+        self._vel_dofs = ip.dof_table(self.V, n_cells)
 
     # ------------------------------------------------------------------ inputs
     def set_hydrostatic_pressure(self):
@@ -256,12 +368,14 @@ class VansGas:
 
     # ------------------------------------------------------------------ the step
     def cfl(self):
-        """max over cells of |u| dt / h."""
-        self._cfl.interpolate(self._cfl_expr)
-        return float(self.mesh.comm.allreduce(np.max(np.abs(self._cfl.x.array), initial=0.0), op=MPI.MAX))
+        """max over cells of |u| dt / h, |u| at the centroid, h the longest edge (numba, the
+        values of the UFL expression sqrt(u.u) dt / CellDiameter interpolated into DG0)."""
+        local = ip.max_centroid_speed_over_h(self.u.x.array, self._vel_dofs, self.params.degree, self._inv_h)
+        return float(self.mesh.comm.allreduce(local * float(self.dt.value), op=MPI.MAX))
 
     def step(self, report_every=0):
         """Advance one step of dt (adapted to the CFL target first when adaptive); returns the CFL."""
+        t_start = time.perf_counter()
         prm = self.params
         if prm.adaptive and self.steps > 0:
             c = max(self.last_cfl, 1e-12)
@@ -270,12 +384,15 @@ class VansGas:
         t_new = self.time + float(self.dt.value)
         self.u_in.value[:] = -self.inlet_speed(t_new) * self.n_in
         self.u_n.x.array[:] = self.u.x.array
+        self.u_star.x.array[:] = self.u.x.array   # the predictor's initial guess: u* = u^n + O(dt)
         self.predictor.solve()
         self.pressure.solve()
+        self.u.x.array[:] = self.u_star.x.array   # the correction's initial guess: u^{n+1} - u* = O(dt grad phi)
         self.correction.solve()
         self.p.x.array[:] += self.phi.x.array
         self.time, self.steps = t_new, self.steps + 1
         self.last_cfl = self.cfl()
+        self.step_s += time.perf_counter() - t_start
         if not np.all(np.isfinite(self.u.x.array)):
             raise FloatingPointError(f"gas: non-finite velocity at step {self.steps} (t = {self.time:.6g} s, "
                                      f"CFL {self.last_cfl:.3g})")
@@ -283,6 +400,20 @@ class VansGas:
             print(f"gas step {self.steps}: t = {self.time:.5g} s, dt = {float(self.dt.value):.3g} s, "
                   f"CFL = {self.last_cfl:.3g}, max|u| = {self.max_speed():.4g} m/s", flush=True)
         return self.last_cfl
+
+    def split(self) -> dict:
+        """Wall seconds spent in each system's assembly and solve, its Krylov iterations, and the
+        rest of the steps (copies, CFL), totals since this object was made (not restored by a
+        restart): the cost split of the gas."""
+        out, used = {}, 0.0
+        for name, system in (("predictor", self.predictor), ("pressure", self.pressure),
+                             ("correction", self.correction)):
+            out[f"{name}_assemble_s"] = system.assemble_s
+            out[f"{name}_solve_s"] = system.solve_s
+            out[f"{name}_iterations"] = system.iterations
+            used += system.assemble_s + system.solve_s
+        out["other_s"] = self.step_s - used
+        return out
 
     def max_speed(self):
         """Largest nodal gas speed (m/s)."""

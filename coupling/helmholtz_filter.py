@@ -7,12 +7,16 @@ solved for e in CG1 with e_raw given per cell (DG0): find e with
 Taking w = 1 shows int e = int e_raw exactly: the filter conserves the particle volume. Its
 kernel has width about L (the Green's function decays as exp(-r/L)), so L of 2-3 d_p spreads a
 particle over cells as small as one diameter (DESIGN.md; as Lethe and CFDEM smooth their void
-fraction). The matrix is assembled and factorised once; each call assembles one vector.
+fraction). The matrix (symmetric positive definite) is assembled and factorised once, by PETSc's
+own sparse Cholesky (a solve costs a quarter of MUMPS's at the ~1,300 dofs of a 4 d_p mesh);
+each call assembles one vector (coupling.fast_assembly in serial runs).
 """
 import ufl
 from dolfinx import fem
 from dolfinx.fem.petsc import assemble_matrix, assemble_vector, create_vector
 from petsc4py import PETSc
+
+from coupling import fast_assembly
 
 
 class HelmholtzFilter:
@@ -29,18 +33,23 @@ class HelmholtzFilter:
         self.A = assemble_matrix(a)
         self.A.assemble()
         self.b = create_vector(self.L)
+        self.fast_b = fast_assembly.FastVector(self.L) if fast_assembly.supported_linear(self.L) else None
         self.ksp = PETSc.KSP().create(msh.comm)
         self.ksp.setOperators(self.A)
         self.ksp.setType("preonly")
-        self.ksp.getPC().setType("lu")
-        self.ksp.getPC().setFactorSolverType("mumps")
+        self.ksp.getPC().setType("cholesky")
+        self.ksp.getPC().setFactorSolverType("petsc")
+        self.ksp.getPC().setFactorOrdering("nd")
 
     def __call__(self, raw_values):
         """The CG1 dof values of the filtered field of the DG0 values ``raw_values``."""
         self.raw.x.array[:] = raw_values
         with self.b.localForm() as loc:
-            loc.set(0.0)
-        assemble_vector(self.b, self.L)
+            if self.fast_b is not None:
+                self.fast_b.assemble(loc.array_w)
+            else:
+                loc.set(0.0)
+                assemble_vector(self.b, self.L)
         self.b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
         self.ksp.solve(self.b, self.out.vector)
         self.out.x.scatter_forward()

@@ -169,3 +169,32 @@ def cell_values_at(cells, values, out):
     for p in prange(cells.shape[0]):
         c = cells[p]
         out[p] = values[c] if c >= 0 else np.nan
+
+
+@njit(cache=True)
+def max_centroid_speed_over_h(u, vel_dofs, degree, inv_h):
+    """max over cells of |u(centroid)| / h_c (1/s), with inv_h = 1 / h_c; serial (one pass over
+    the cells is cheaper than waking the thread pool). At the centroid (l_k = 1/3) the P2 vertex
+    functions are -1/9 and the edge functions 4/9; the P1 functions 1/3."""
+    best = 0.0
+    for c in range(vel_dofs.shape[0]):
+        ux = 0.0
+        uz = 0.0
+        if degree == 2:
+            for k in range(3):
+                d = vel_dofs[c, k]
+                ux -= u[2 * d] / 9.0
+                uz -= u[2 * d + 1] / 9.0
+            for k in range(3, 6):
+                d = vel_dofs[c, k]
+                ux += 4.0 * u[2 * d] / 9.0
+                uz += 4.0 * u[2 * d + 1] / 9.0
+        else:
+            for k in range(3):
+                d = vel_dofs[c, k]
+                ux += u[2 * d] / 3.0
+                uz += u[2 * d + 1] / 3.0
+        s = np.sqrt(ux * ux + uz * uz) * inv_h[c]
+        if s > best:
+            best = s
+    return best

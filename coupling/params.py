@@ -51,8 +51,10 @@ class GasParams:
     the cell volumes of the void fraction); gravity m/s2 along -z; dt s the gas step, adapted to
     cfl_target between dt_min and dt_max when adaptive; degree 2 (P2-P1 Taylor-Hood) or 1 (P1-P1,
     stabilised by the splitting); supg: residual-based streamline upwinding of the predictor;
-    linear_solver "iterative" (GMRES for the predictor, CG for the correction, LU for the pressure)
-    or "direct" (LU for all three; slower, kept as the reference).
+    linear_solver "iterative" (GMRES for the predictor, CG for the correction, sparse Cholesky for
+    the pressure; matrices assembled by coupling.fast_assembly in serial runs) or "direct" (MUMPS
+    LU for predictor and correction, the same Cholesky for the pressure, dolfinx's assembly;
+    slower, kept as the reference).
     """
     rho_g: float = 1.225
     mu_g: float = 1.7894e-5

@@ -12,7 +12,10 @@
    every outputs.checkpoint_interval; ``--resume`` continues from it; snapshots (particles VTU,
    gas XDMF) every outputs.snapshot_interval under DIR/snapshots/NNNN/;
 5. at the end only: DIR/result.nc (studies.results) and DIR/run.json (studies.cost), with the
-   coupled particle-steps per second and the split of the wall time.
+   coupled particle-steps per second, the split of the wall time, the time before the first step
+   (setup_wall_s: mesh, forms, kernels; wall_s_per_simulated_s includes it, the loop-only
+   loop_wall_s_per_simulated_s does not) and the gas's own split per gas step (assembly, solve and
+   Krylov iterations of its three systems; coupling.gas_vans.VansGas.split).
 
 Every particle is accounted for: those leaving through the outlet are counted (run.json), and a
 NaN or an escaped particle stops the run with the DEM's message and the last checkpoint intact.
@@ -196,11 +199,18 @@ def run_scene(scene, out, resume=False, log=print, settled=None):
                              fields, resolved_toml(scene), attrs={"settled_bed": settled_from})
     cost.steps, cost.cells, cost.particles = steps_done, loop.n_cells, n_initial
     cost.simulated_s = steps_done * dt_gas
+    gas_split = loop.gas.split()   # totals of this process's steps
+    per_step = 1.0 / max(steps_done, 1)
     record = cost.record(
         scene=scene.name, model="dem", out=str(out), gas_dt_s=dt_gas, dem_dt_s=sim.dt, substeps=params.substeps,
         dem_steps=steps_done * params.substeps, last_cfl=cfl,
         coupled_particle_steps_per_s=n_initial * steps_done * params.substeps / wall if wall > 0 else None,
+        setup_wall_s=round(cost.wall_s - wall, 3), loop_wall_s=round(wall, 3),
+        loop_wall_s_per_simulated_s=wall / cost.simulated_s if cost.simulated_s > 0 else None,
         wall_split_s={k: round(v, 3) for k, v in loop.timing.items()},
+        gas_split_ms_per_step={(k[:-2] if k.endswith("_s") else k):
+                               round((1e3 if k.endswith("_s") else 1.0) * v * per_step, 3)
+                               for k, v in gas_split.items()},
         void_fraction_range=list(eps_range), void_fraction_clip=params.void_fraction.clip_min,
         particles_in_bed=sim.n, particles_removed=sim.removed, unlocated_last_step=loop.unlocated,
         resumed=resuming, drag=params.drag, void_fraction=params.void_fraction.method, gas_model=params.gas.model)

@@ -32,9 +32,11 @@ def test_model_b_rest_state_is_hydrostatic():
 
 
 def test_iterative_solvers_agree_with_lu():
-    """The iterative solvers (GMRES predictor, CG correction) against the direct reference (MUMPS
-    LU for all three systems): after 40 steps of a jet with a packed region (beta > 0, eps < 1)
-    the velocity and pressure agree to well below the discretisation error (1e-7 relative)."""
+    """The iterative solvers (GMRES predictor, CG correction, matrices and vectors assembled by
+    coupling.fast_assembly) against the direct reference (MUMPS LU for predictor and correction,
+    dolfinx's assembly; the pressure is a sparse Cholesky in both): after 40 steps of a jet with a
+    packed region (beta > 0, eps < 1) the velocity and pressure agree to well below the
+    discretisation error (1e-7 relative; 2.7e-8 measured with the solvers' rtol of 1e-9)."""
     from coupling.rectangle_mesh import tagged_rectangle
     fields = {}
     for solver in ("direct", "iterative"):

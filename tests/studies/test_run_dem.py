@@ -37,6 +37,13 @@ def test_run_writes_the_results_schema_and_the_cost(first_run):
     assert rec["particles_in_bed"] + rec["particles_removed"] == 400
     assert rec["coupled_particle_steps_per_s"] > 0 and rec["wall_s_per_simulated_s"] > 0
     assert set(rec["wall_split_s"]) == {"locate", "void", "gas", "forces", "dem"}
+    # the loop-only rate leaves out the set-up; the gas's own split per gas step
+    assert 0 < rec["loop_wall_s_per_simulated_s"] <= rec["wall_s_per_simulated_s"] and rec["setup_wall_s"] >= 0
+    gas = rec["gas_split_ms_per_step"]
+    assert {f"{s}_{k}" for s in ("predictor", "pressure", "correction") for k in ("assemble", "solve", "iterations")} \
+        <= set(gas)
+    assert gas["pressure_iterations"] == 1.0 and gas["predictor_iterations"] >= 1.0
+    assert sum(v for k, v in gas.items() if not k.endswith("iterations")) <= 1e3 * (rec["wall_split_s"]["gas"] + 1e-3) / 40
     assert (first_run / "snapshots" / "0002" / "particles.vtu").exists()
     assert (first_run / "snapshots" / "0002" / "gas.xdmf").exists()
 
