@@ -281,6 +281,7 @@ def _result_dataset(scene, result, comm, cell_sampler, x, z, inside, cells, scen
                                      if result.solver.transported_theta else
                                      "algebraic (effect granular-temperature-algebraic)"),
         "tfm_element": result.solver.params.element,
+        "tfm_gas_advection": result.solver.params.gas_advection,
         "averaging": "solids_velocity_* and granular_temperature phase-weighted <alpha_s f>/<alpha_s> (NaN where "
                      "<alpha_s> < 1e-6); solids_fraction, gas velocity and pressure plain time averages",
         "averaged_time_s": float(result.averaged_time),

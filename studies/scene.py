@@ -112,6 +112,9 @@ class Numerics:
     tfm_element: str = key("P1-P1", doc="TFM velocity-pressure elements: 'P1-P1' (equal order, PSPG-stabilised, "
                            "tfm/pressure_stabilisation.py) or 'P2-P1' (Taylor-Hood, about 5x the cost per step)",
                            rule=r.one_of("P1-P1", "P2-P1"))
+    tfm_gas_advection: str = key("upwind-viscosity", doc="TFM stabilisation of the gas advection: "
+                                 "'upwind-viscosity' (isotropic, alpha_g rho_g |u| h / 4) or 'supg' (streamline "
+                                 "upwind Petrov-Galerkin, tfm/coupled_forms.py)", rule=r.one_of("upwind-viscosity", "supg"))
     tfm_initial_fraction: float = key(0.65, doc="TFM: solids fraction patched below bed_height at t = 0",
                                       rule=r.open_interval(0.0, 0.74))
 

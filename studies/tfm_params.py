@@ -24,6 +24,7 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
   numerics.dt_gas, end_time                               -> TimeStepping(dt, t_end, dt_min = DT_MIN_FRACTION dt)
   numerics.tfm_initial_fraction, static bed height H0     -> initial_alpha_s, bed_height (patched bed, seed 001)
   numerics.tfm_element                                    -> element ('P1-P1' or 'P2-P1')
+  numerics.tfm_gas_advection                              -> gas_advection ('upwind-viscosity' or 'supg')
   walls.gas                                               -> gas_wall_slip(scene) (TFMSolver option)
 
 operating.outlet_pressure is a constant gauge offset of an incompressible gas: the engine keeps
@@ -61,6 +62,7 @@ _KEYS = {
     "TimeStepping.dt": "numerics.dt_gas", "TimeStepping.t_end": "numerics.end_time",
     "TimeStepping.dt_min": "numerics.dt_gas", "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
     "TFMParams.bed_height": "particles.bed_height", "TFMParams.element": "numerics.tfm_element",
+    "TFMParams.gas_advection": "numerics.tfm_gas_advection",
     "FrictionalViscositySchaeffer.": "effects.frictional-viscosity-schaeffer.",
     "FrictionalPressureJohnsonJackson.": "effects.frictional-pressure.",
     "WallJohnsonJackson.": "effects.wall-johnson-jackson.",
@@ -171,4 +173,5 @@ def tfm_params(scene) -> tp.TFMParams:
     time = _built(lambda: tp.TimeStepping(dt=n.dt_gas, t_end=n.end_time, dt_min=DT_MIN_FRACTION * n.dt_gas))
     return _built(lambda: tp.TFMParams(particles=particles, gas=gas, closures=c, solids_wall=wall, inlet=inlet,
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
+                                       gas_advection=n.tfm_gas_advection,
                                        bed_height=static_bed_height(scene)))

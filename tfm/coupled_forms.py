@@ -117,12 +117,34 @@ def upwind_stress(alpha_n, rho, u_n, u, h):
     return 2.0 * alpha_n * rho * UPWIND_VISCOSITY * speed * h * strain_rate(u)
 
 
-def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False):
+def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
+    """SUPG (Brooks & Hughes, Comput. Methods Appl. Mech. Eng. 32 (1982) 199; Tezduyar 1992) of one
+    phase: the strong momentum residual R tested with the streamline derivative of the test function,
+
+        s(w; v) = tau_m R . (grad v) u^n dx,
+        tau_m = [(2/dt)^2 + (2 |u^n|/h)^2 + (4 mu/(rho h^2))^2 + (beta/(alpha rho))^2]^(-1/2)  (s),
+
+    (alpha, u^n lagged; steady without dt: no 2/dt term). Consistent (R = 0 for the exact solution) and diffusive along u^n only:
+    at high cell Peclet number it acts as a streamline viscosity alpha rho |u| h / 2, with no
+    crosswind part to spread a jet; where drag dominates (inside a bed) tau_m -> alpha rho/beta
+    and the term vanishes with the residual."""
+    speed2 = ufl.inner(u_n, u_n) + SLIP_FLOOR ** 2
+    nu = mu / rho
+    rate2 = 4.0 * speed2 / h ** 2 + (4.0 * nu / h ** 2) ** 2 + (beta / (alpha_n * rho)) ** 2
+    if dt is not None:
+        rate2 = rate2 + (2.0 / dt) ** 2
+    tau_m = 1.0 / ufl.sqrt(rate2)
+    return tau_m * ufl.inner(residual, ufl.grad(v) * u_n) * dx
+
+
+def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
+                     gas_advection="upwind-viscosity"):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
     continuity the equal-order pressure stabilisation of tfm.pressure_stabilisation with the gas
-    momentum residual (P1-P1 elements)."""
+    momentum residual (P1-P1 elements). ``gas_advection`` (tfm.params.GAS_ADVECTION) stabilises the gas
+    advection by the isotropic ``upwind_stress`` or by ``streamline_upwind`` (SUPG)."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -134,9 +156,14 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
                + upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
                - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
 
-    tau_g = gas_stress(alpha_g, c.mu_g, u_g) + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h)
+    tau_g = gas_stress(alpha_g, c.mu_g, u_g)
+    if gas_advection == "upwind-viscosity":
+        tau_g = tau_g + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h)
     gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, tau_g, beta, u_s,
                                   c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True)
+    if gas_advection == "supg":
+        gas += streamline_upwind(alpha_gn, c.rho_g, c.mu_g, beta, u_gn, h, c.dt, v_g,
+                                 gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c), dx)
     gravity_on_solids = ufl.max_value(alpha_s, 0.0) / a * c.g  # a (alpha_s/a) rho_s g = alpha_s rho_s g
     solids = phase_momentum_residual(u_s, v_s, p, a, c.rho_s, sigma_s, beta, u_g, gravity_on_solids, dx=dx,
                                      u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True)

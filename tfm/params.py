@@ -17,6 +17,10 @@ from coupling.drag import DRAG_LAWS
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
+GAS_ADVECTION = ("upwind-viscosity", "supg")
+"""Stabilisation of the gas advection (tfm.coupled_forms): an isotropic artificial viscosity
+alpha_g rho_g UPWIND_VISCOSITY |u| h, or streamline-upwind Petrov-Galerkin (consistent, along the
+streamlines only)."""
 """Velocity-pressure pairs of the coupled solver and their velocity degree (the pressure is P1)."""
 
 
@@ -247,6 +251,8 @@ class TFMParams:
     element: str = "P2-P1"
     """Velocity-pressure pair: 'P2-P1' (Taylor-Hood) or 'P1-P1' (equal order with the pressure
     stabilisation of tfm.pressure_stabilisation; about 5x cheaper per step)."""
+    gas_advection: str = "upwind-viscosity"
+    """Stabilisation of the gas advection, one of GAS_ADVECTION (tfm.coupled_forms)."""
 
     def __post_init__(self):
         for name, kind in (("particles", Particles), ("gas", Gas), ("closures", Closures),
@@ -258,6 +264,7 @@ class TFMParams:
         _non_negative(self, "gravity")
         _positive(self, "bed_height")
         _choice(self, "element", ELEMENTS)
+        _choice(self, "gas_advection", GAS_ADVECTION)
         value = self.initial_alpha_s
         if not (_number(value) and 0 <= value <= self.particles.alpha_max):
             _fail(self, "initial_alpha_s", f"must lie in [0, alpha_max = {self.particles.alpha_max}]", value)

@@ -207,8 +207,8 @@ class TFMSolver:
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures,
                                     ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
-                                    ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1
-                                    ) + self._wall_terms(ds)
+                                    ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1,
+                                    gas_advection=params.gas_advection) + self._wall_terms(ds)
         self._refactor = True
         self._stale_used = False
         self._always_refactor = False

@@ -23,6 +23,7 @@ from coupling.cellwise import CellwiseFields
 from dem.verification import record
 from tfm.closures import (algebraic_temperature, frictional_stress, granular_energy, granular_viscosity,
                           johnson_jackson_wall, radial_distribution, solids_pressure, strain_rate)
+from tfm.coupled_forms import streamline_upwind
 from tfm.phase_momentum import gas_stress, phase_continuity_residual, phase_momentum_residual
 from tfm.pressure_stabilisation import pressure_stabilisation, stabilisation_parameter
 from tfm.solids_continuity import SolidsContinuity
@@ -53,11 +54,13 @@ def mms_exact_fields(x):
     return alpha, u, p
 
 
-def mms_errors(n, velocity_degree=2, stabilise=None):
+def mms_errors(n, velocity_degree=2, stabilise=None, streamline=False):
     """Steady phase momentum and continuity of tfm/phase_momentum.py on Taylor-Hood P2-P1, on the
     n x n unit square (rho 1, mu 0.1, beta 5 against resting solids), with the sources f (momentum)
     and g = div(alpha u) that make ``mms_exact_fields`` the exact solution (UFL differentiation of the
     strong form); u = 0 on the boundary, p pinned at the corner (0, 0). Newton to 1e-12.
+    ``stabilise`` (default: for P1) adds the PSPG term, ``streamline`` the SUPG term of
+    tfm.coupled_forms.streamline_upwind, both with the strong residual including the source.
     Returns (|u_h - u|_L2, |u_h - u|_H1, |p_h - p|_L2 with the mean removed, Newton iterations)."""
     m = mesh.create_unit_square(MPI.COMM_WORLD, n, n)
     cell = m.ufl_cell()
@@ -80,10 +83,12 @@ def mms_errors(n, velocity_degree=2, stabilise=None):
     F = (phase_momentum_residual(u, v, p, alpha, rho, gas_stress(alpha, mu, u), beta, zero, zero, dx=dx)
          - ufl.inner(f, v) * dx
          + phase_continuity_residual(u, q, alpha, dx=dx) - g * q * dx)
+    strong = (ufl.div(alpha * rho * ufl.outer(u, u)) - ufl.div(gas_stress(alpha, mu, u)) + alpha * ufl.grad(p)
+              + beta * u - f)
     if velocity_degree == 1 if stabilise is None else stabilise:
-        strong = (ufl.div(alpha * rho * ufl.outer(u, u)) - ufl.div(gas_stress(alpha, mu, u)) + alpha * ufl.grad(p)
-                  + beta * u - f)
         F += pressure_stabilisation(stabilisation_parameter(alpha, rho, mu, beta, ufl.CellDiameter(m)), strong, q, dx)
+    if streamline:
+        F += streamline_upwind(alpha, rho, mu, beta, u, ufl.CellDiameter(m), None, v, strong, dx)
 
     fdim = m.topology.dim - 1
     facets = mesh.locate_entities_boundary(m, fdim, lambda X: np.full(X.shape[1], True))

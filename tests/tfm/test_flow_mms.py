@@ -50,3 +50,18 @@ def test_equal_order_without_stabilisation_is_singular():
     assert mms_errors(32, velocity_degree=1)[2] < 0.02
     with pytest.raises(RuntimeError):
         mms_errors(32, velocity_degree=1, stabilise=False)
+
+
+def test_streamline_upwind_keeps_the_equal_order_orders():
+    """SUPG of the gas advection (tfm.coupled_forms.streamline_upwind) is consistent: added to the
+    P1-P1 manufactured problem (with its strong residual, source included) the errors still fall
+    at the element's orders, |u|_L2 2, |u|_H1 1 and |p|_L2 at least 1, on N 16 -> 32 -> 64 (an
+    inconsistent artificial viscosity of order h would cap |u|_L2 at order 1)."""
+    import math
+    from tfm.verification import mms_errors
+    ns = [16, 32, 64]
+    errors = [mms_errors(n, velocity_degree=1, streamline=True)[:3] for n in ns]
+    orders = [math.log(errors[-2][k] / errors[-1][k]) / math.log(2.0) for k in range(3)]
+    print("\nMMS P1-P1 + SUPG errors", errors, "orders", orders)
+    assert abs(orders[0] - 2.0) < 0.2 and abs(orders[1] - 1.0) < 0.2
+    assert orders[2] > 1.0 - 0.2
