@@ -228,6 +228,9 @@ def run_scene(scene, out, resume=False, log=print):
         dt_cuts=int(np.sum(cuts)), lu_factorisations=int(solver.factorisations), resumed_from_s=t_start,
         total_wall_s=wall_before + cost.wall_s, total_steps=steps_before + steps,
         wall_split_s={k: round(v, 3) for k, v in timing.items()}, snapshots=snaps["written"],
+        solids_volume_m2_per_m=result.solids_balance(),
+        alpha_s_range=[float(np.min(series["alpha_s_min"])), float(np.max(series["alpha_s_max"]))] if steps else None,
+        theta_min_m2_per_s2=float(np.min(series["theta_min"])) if steps else None,
         drag=params.closures.drag, granular_temperature=params.closures.granular_temperature.effect, solids_wall=params.solids_wall.effect)
     if comm.rank == 0:
         results.write_result(ds, out)

@@ -6,7 +6,10 @@
 per accepted step: t, dt, pressure drop (mean p over the inlet minus 0 at the outlet, Pa), bed height
 (2 x the solids centroid height, m: exact for a flat uniform bed), solids kinetic energy
 (int 1/2 alpha_s rho_s |u_s|^2 dx, J per metre of depth), Newton iterations and dt cuts of the step,
-plus any ``extra_series`` {name: f(solver)} the caller measures.
+the solids volume int alpha_s dx and the cumulative solids outflow through the outlet (both m2 per
+metre of depth: their sum stays at the initial volume, tfm.solids_continuity.outflow_rate_form), the
+smallest and largest alpha_s and the smallest Theta of the accepted state, plus any
+``extra_series`` {name: f(solver)} the caller measures.
 
 Averaged fields over the steps ending in (average_from, average_to], step-length weighted:
 alpha_s and Theta on DG0 (one value per cell), u_s, u_g (vector) and p on CG1 (dofs of a CG1
@@ -38,6 +41,7 @@ from mpi4py import MPI
 from meshes import tags
 from meshes.atomic import atomic_path
 from tfm.grid_sampling import sample_on_grid  # noqa: F401 (re-exported)
+from tfm.solids_continuity import outflow_rate_form
 from tfm.solver import TFMSolver, TFMStepError
 
 __all__ = ["FAVRE_ALPHA_MIN", "SERIES", "TFMResult", "cell_centres", "checkpoint_path", "load_checkpoint",
@@ -47,7 +51,8 @@ FAVRE_ALPHA_MIN = 1e-6
 """Time-averaged solids fraction below which a cell has no Favre solids velocity or Theta (NaN): only
 the virtual particles of the momentum floor (tfm.coupled_forms.ALPHA_FLOOR) were ever there."""
 
-SERIES = ("t", "dt", "pressure_drop", "bed_height", "solids_kinetic_energy", "newton_iterations", "cuts")
+SERIES = ("t", "dt", "pressure_drop", "bed_height", "solids_kinetic_energy", "newton_iterations", "cuts",
+          "solids_volume", "solids_outflow", "alpha_s_min", "alpha_s_max", "theta_min")
 
 
 @dataclass
@@ -64,6 +69,17 @@ class TFMResult:
     owned: dict = field(default_factory=dict)
     steps: int = 0
     """Accepted steps of this call (a restart does not count the earlier ones)."""
+    initial_solids_volume: float = float("nan")
+    """int alpha_s dx at t = 0 (m2 per metre of depth; NaN after a restart from an older checkpoint)."""
+
+    def solids_balance(self) -> dict:
+        """Solids volume at the start and end, cumulative outflow (m2 per metre of depth) and the
+        relative imbalance |V_end + outflow - V_0| / V_0 over the whole run."""
+        if len(self.series.get("solids_volume", ())) == 0:
+            return None
+        v0 = self.initial_solids_volume
+        v1, out = float(self.series["solids_volume"][-1]), float(self.series["solids_outflow"][-1])
+        return {"initial": v0, "final": v1, "outflow": out, "relative_imbalance": abs(v1 + out - v0) / v0}
 
 
 class _Diagnostics:
@@ -78,6 +94,7 @@ class _Diagnostics:
         self.solids = fem.form(alpha_s * ufl.dx)
         self.moment = fem.form(alpha_s * x[1] * ufl.dx)
         self.kinetic = fem.form(0.5 * alpha_s * c.rho_s * ufl.inner(u_s, u_s) * ufl.dx)
+        self.outflow = fem.form(outflow_rate_form(alpha_s, u_s, ds(tags.OUTLET)))
         mesh = solver.mesh
         self.V1 = fem.VectorFunctionSpace(mesh, ("CG", 1))
         self.Q1 = fem.FunctionSpace(mesh, ("CG", 1))
@@ -93,12 +110,21 @@ class _Diagnostics:
         return self.comm.allreduce(fem.assemble_scalar(form), op=MPI.SUM)
 
     def series(self):
-        """(pressure drop, bed height, solids kinetic energy) of the accepted state."""
+        """(pressure drop, bed height, solids kinetic energy, solids volume, solids outflow rate) of
+        the accepted state."""
         area = self.comm.allreduce(self.inlet_area, op=MPI.SUM)
         dp = self._sum(self.p_inlet) / area if area > 0 else float("nan")
         solids = self._sum(self.solids)
         height = 2.0 * self._sum(self.moment) / solids if solids > 0 else 0.0
-        return dp, height, self._sum(self.kinetic)
+        return dp, height, self._sum(self.kinetic), solids, self._sum(self.outflow)
+
+    def bounds(self, solver):
+        """(min alpha_s, max alpha_s, min Theta) over the owned cells of all ranks."""
+        n = solver.mesh.topology.index_map(solver.mesh.topology.dim).size_local
+        alpha, theta = solver.alpha_values()[:n], solver.theta.x.array[:n]
+        lo = self.comm.allreduce(float(np.min(alpha, initial=np.inf)), op=MPI.MIN)
+        hi = self.comm.allreduce(float(np.max(alpha, initial=-np.inf)), op=MPI.MAX)
+        return lo, hi, self.comm.allreduce(float(np.min(theta, initial=np.inf)), op=MPI.MIN)
 
     def fields(self, solver):
         """Current alpha_s, Theta (DG0), u_s, u_g, p (CG1) and alpha_s u_s, alpha_s Theta (DG0) as arrays."""
@@ -155,6 +181,7 @@ class _Run:
         self.series = {k: list(np.atleast_1d(saved["series." + k])) if "series." + k in saved else [] for k in names}
         self.sums = {k[4:]: v.copy() for k, v in saved.items() if k.startswith("sum.")} or None
         self.weight = float(saved.get("weight", 0.0))
+        self.initial_solids_volume = float(saved.get("initial_solids_volume", np.nan))
 
     def add_fields(self, fields, weight):
         if self.sums is None:
@@ -168,6 +195,7 @@ class _Run:
         out = {"series." + k: np.asarray(v, float) for k, v in self.series.items()}
         out.update({"sum." + k: v for k, v in (self.sums or {}).items()})
         out["weight"] = np.float64(self.weight)
+        out["initial_solids_volume"] = np.float64(self.initial_solids_volume)
         return out
 
 
@@ -198,6 +226,8 @@ def run_tfm(bundle, params, end_time, on_step=None, checkpoint=None, checkpoint_
         solver.patch_bed()
     run = _Run(names, saved)
     diag = _Diagnostics(solver)
+    if restart is None:
+        run.initial_solids_volume = diag.series()[3]
     average_to = math.inf if average_to is None else average_to
     ckpt = checkpoint_path(checkpoint, solver.mesh.comm) if checkpoint is not None else None
     next_ckpt = (math.floor(solver.t / checkpoint_interval + 1e-9) + 1) * checkpoint_interval \
@@ -217,8 +247,10 @@ def run_tfm(bundle, params, end_time, on_step=None, checkpoint=None, checkpoint_
             save()
             raise
         steps += 1
-        dp, height, ke = diag.series()
-        values = (report.t, report.dt, dp, height, ke, report.newton_iterations, report.cuts)
+        dp, height, ke, volume, outflow_rate = diag.series()
+        outflow = (run.series["solids_outflow"][-1] if run.series["solids_outflow"] else 0.0) + report.dt * outflow_rate
+        values = (report.t, report.dt, dp, height, ke, report.newton_iterations, report.cuts, volume, outflow)
+        values += diag.bounds(solver)
         values += tuple(f(solver) for f in extra_series.values())
         for key, value in zip(names, values):
             run.series[key].append(value)
@@ -240,4 +272,4 @@ def run_tfm(bundle, params, end_time, on_step=None, checkpoint=None, checkpoint_
              "node": diag.Q1.dofmap.index_map.size_local}
     return TFMResult({k: np.asarray(v) for k, v in run.series.items()}, plain, cell_centres(solver.mesh),
                      run.weight, solver, favre=favre, node_coordinates=diag.node_coordinates(), owned=owned,
-                     steps=steps)
+                     steps=steps, initial_solids_volume=run.initial_solids_volume)

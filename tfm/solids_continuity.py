@@ -40,6 +40,15 @@ def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None):
     return form
 
 
+def outflow_rate_form(alpha, u, ds):
+    """int (u.n)^+ alpha ds over ``ds`` (m2/s per metre of depth in 2D): the boundary term of
+    ``upwind_flux_form`` with w = 1, the rate at which the solids volume leaves through ``ds``.
+    Evaluated at the new state of a step of the implicit transport, dt times it is exactly what that
+    step removed, so the solids volume plus the cumulative outflow stays constant to round-off."""
+    n = ufl.FacetNormal(extract_unique_domain(alpha))
+    return 0.5 * (ufl.dot(u, n) + abs(ufl.dot(u, n))) * alpha * ds
+
+
 ROUNDOFF = 1e-12
 """Bound excursions up to this size are round-off of the convex update and are reset onto the bound."""
 

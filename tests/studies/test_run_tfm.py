@@ -67,6 +67,13 @@ def test_tiny_run_writes_the_results_schema(straight, capsys):
         assert record[key] is not None and record[key] > 0, key
     assert record["simulated_s"] == pytest.approx(0.003) and record["model"] == "tfm"
     assert record["steps"] == ds.sizes["time"]
+    # solids bookkeeping (tfm.run): volume + cumulative outflow = initial volume (the implicit
+    # upwind transport is conservative to round-off and Newton tolerance), bounds of every step
+    balance = record["solids_volume_m2_per_m"]
+    assert balance["initial"] > 0 and balance["relative_imbalance"] < 1e-10
+    lo, hi = record["alpha_s_range"]
+    assert -BOUND_TOL <= lo <= hi <= 0.65 + BOUND_TOL
+    assert record["theta_min_m2_per_s2"] >= 0.0
     assert (straight / "checkpoint.npz").exists()
     assert sorted(p.name for p in (straight / "snapshots").iterdir()) == ["0001", "0002", "0003"]
     assert (straight / "snapshots" / "0003" / "fields.xdmf").exists()
