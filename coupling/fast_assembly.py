@@ -1,27 +1,43 @@
-"""Matrix assembly of the gas forms by their own FFCx kernels called from numba, into a PETSc
-AIJ matrix whose value array numpy owns.
+"""Matrix assembly of dolfinx forms by their own FFCx kernels called from numba, into a PETSc AIJ
+matrix whose value array numpy owns.
 
 dolfinx 0.5 inserts every element matrix through MatSetValuesLocal: for the P2 vector systems of
 coupling.gas_vans (10,090 dofs, 144 entries per cell) the insertion costs about as much as the
-element kernels themselves. Here the sparsity pattern is dolfinx's (taken once from a matrix it
-assembled), the position of every element entry in the CSR value array is computed once, and each
-call only
+element kernels themselves. For the interior-facet integral of the TFM Jacobian (the DG0 upwind
+flux of tfm.solids_continuity on the mixed space of tfm.solver) dolfinx inserts the whole
+(2 x 16) x (2 x 16) mixed element tensor of every facet, and its sparsity pattern couples every
+field of neighbouring cells: 553k nonzeros instead of 295k on zhao2008-slot, almost all structural
+zeros, which the LU factorisation then carries. Here
 
-1. packs the coefficients and constants (dolfinx's own packing, as its assembler does),
-2. runs the FFCx element kernel of every cell (numba prange: both cores) and of every exterior
-   facet of the form's ds integrals into a buffer,
-3. adds the buffer into the value array at the stored positions (skipping the rows and columns of
+1. the sparsity pattern is the union of the element entries of the cell and exterior-facet
+   integrals (dolfinx's pattern of those integrals) and, for interior facets, of the declared
+   (test sub-space, trial sub-space) blocks only (``facet_blocks``; all entries when not given),
+   and the CSR position of every kept element entry is computed once;
+2. each call packs the coefficients and constants (dolfinx's own packing, as its assembler does),
+   runs the FFCx element kernel of every entity (numba; prange on both cores for large blocks)
+   and keeps the entries of the declared blocks;
+3. adds them into the value array at the stored positions (skipping the rows and columns of
    Dirichlet dofs, which then get 1 on the diagonal, exactly what dolfinx's assemble_matrix with
    ``bcs`` does), then calls MatAssemblyEnd so that solvers see a new operator.
+
+The kernel arguments are those of dolfinx's assembler (dolfinx/fem/assemble_matrix_impl.h): for an
+interior facet (cell0, facet0, cell1, facet1) of ``form.domains`` the coordinate dofs of both cells
+one after the other, both local facet indices, both facet permutations (when the form needs them)
+and the packed coefficients of both cells (``pack_coefficients`` rows 2f and 2f+1); the element
+tensor has rows [cell0 test dofs, cell1 test dofs] and columns [cell0 trial dofs, cell1 trial dofs].
+
+The first ``assemble()`` checks the result (once, at the coefficients of that call, which in the
+TFM solver is a real Newton iterate and not the zero state at construction): the skipped facet
+entries must be zero (else ValueError naming the block), and the matrix must equal dolfinx's
+assemble_matrix of the same form to round-off on its pattern, dolfinx's extra entries all zero.
 
 Right-hand sides (``FastVector``) the same way, with the Dirichlet lifting b -= A[:, D] g taken
 from the element matrices that the matrix assembly has just computed (dolfinx's apply_lifting
 recomputes them for every cell touching a Dirichlet dof).
 
-Same kernels, same geometry, same Dirichlet treatment: matrix and vector equal dolfinx's to
-round-off (summation order; tests/coupling/test_fast_assembly.py). Serial (one MPI rank), affine cells,
-elements without dof transformations (Lagrange on triangles), cell and exterior-facet integrals;
-``supported(form)`` says whether a form qualifies, and the gas falls back to dolfinx otherwise.
+Serial (one MPI rank), affine triangles, elements without dof transformations; cell, exterior-
+and (matrices only) interior-facet integrals. ``supported(form)`` says whether a form qualifies,
+and the callers fall back to dolfinx otherwise.
 """
 from __future__ import annotations
 
@@ -40,17 +56,21 @@ _ffi = cffi.FFI()
 #                      const int* entity_local_index, const uint8_t* quadrature_permutation)
 _KERNEL_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
                                 ctypes.c_void_p, ctypes.c_void_p)
-_CELL, _EXTERIOR_FACET = cpp.fem.IntegralType.cell, cpp.fem.IntegralType.exterior_facet
+_CELL = cpp.fem.IntegralType.cell
+_EXTERIOR_FACET = cpp.fem.IntegralType.exterior_facet
+_INTERIOR_FACET = cpp.fem.IntegralType.interior_facet
+_UFCX_TYPE = {_CELL: 0, _EXTERIOR_FACET: 1, _INTERIOR_FACET: 2}   # ufcx_integral_type
+
+CHECK_RTOL = 1e-11
+"""First-assembly check: |fast - dolfinx| <= CHECK_RTOL max|dolfinx| entry by entry (summation order)."""
 
 
-def _supported(form, rank) -> bool:
+def _supported(form, rank, kinds) -> bool:
     if form.mesh.comm.size != 1 or form.rank != rank:
         return False
-    if not set(form.integral_types) <= {_CELL, _EXTERIOR_FACET}:
+    if not set(form.integral_types) <= kinds:
         return False
     if any(V.element.needs_dof_transformations for V in form.function_spaces):
-        return False
-    if form.needs_facet_permutations:
         return False
     # affine triangles: three geometry nodes per cell
     return form.mesh.geometry.dofmap.array.size == 3 * form.mesh.topology.index_map(2).size_local
@@ -58,18 +78,18 @@ def _supported(form, rank) -> bool:
 
 def supported(form) -> bool:
     """Whether the bilinear form ``form`` (compiled dolfinx Form) can be assembled by FastMatrix."""
-    return _supported(form, 2)
+    return _supported(form, 2, {_CELL, _EXTERIOR_FACET, _INTERIOR_FACET})
 
 
 def supported_linear(form) -> bool:
-    """Whether the linear form ``form`` can be assembled by FastVector."""
-    return _supported(form, 1)
+    """Whether the linear form ``form`` can be assembled by FastVector (no interior facets)."""
+    return _supported(form, 1, {_CELL, _EXTERIOR_FACET})
 
 
 def _kernels(form, kind):
     """{integral id: ctypes kernel} of one integral type."""
     ufcx = form.ufcx_form
-    t = 0 if kind == _CELL else 1
+    t = _UFCX_TYPE[kind]
     ids = ufcx.integral_ids(t)
     integrals = ufcx.integrals(t)
     out = {}
@@ -78,76 +98,162 @@ def _kernels(form, kind):
     return out
 
 
-def _integrals(form, n_cells):
-    """(integral type, id, kernel, cells, local facet index) of every integral of ``form``: all
-    cells or the tagged ones for a cell integral (local index 0), (cell, local facet) pairs for an
-    exterior-facet integral."""
-    for kind in form.integral_types:
-        for iid, kernel in _kernels(form, kind).items():
-            if kind == _CELL:
-                cells = np.arange(n_cells, dtype=np.int32) if iid == -1 else \
-                    np.ascontiguousarray(form.domains(kind, iid), dtype=np.int32)
-                local = np.zeros(cells.size, dtype=np.int32)
-            else:
-                pairs = np.asarray(form.domains(kind, iid)).reshape(-1, 2)
-                cells = np.ascontiguousarray(pairs[:, 0], dtype=np.int32)
-                local = np.ascontiguousarray(pairs[:, 1], dtype=np.int32)
-            yield kind, iid, kernel, cells, local
+class _Entities:
+    """The entities of one integral and the geometric kernel arguments of each (row e): ``cells``
+    (n, k) with k = 1 (cell, exterior facet) or 2 (interior facet: both cells), ``local`` (n, k)
+    local facet indices (0 for cells), ``perm`` (n, k) facet permutations, ``coords`` (n, 9 k)
+    coordinate dofs of the k cells one after the other."""
+
+    def __init__(self, form, kind, iid, kernel, cell_coords):
+        self.kind, self.iid, self.kernel = kind, iid, kernel
+        n_cells = cell_coords.shape[0]
+        if kind == _CELL:
+            cells = np.arange(n_cells) if iid == -1 else np.asarray(form.domains(kind, iid))
+            pairs = np.stack([cells, np.zeros_like(cells)], axis=1).reshape(-1, 1, 2)
+            k = 1
+        else:
+            k = 1 if kind == _EXTERIOR_FACET else 2
+            pairs = np.asarray(form.domains(kind, iid)).reshape(-1, k, 2)
+        self.cells = np.ascontiguousarray(pairs[:, :, 0], dtype=np.int32)
+        self.local = np.ascontiguousarray(pairs[:, :, 1], dtype=np.int32)
+        self.perm = np.zeros(self.cells.shape, dtype=np.uint8)
+        if kind != _CELL and form.needs_facet_permutations:
+            topology = form.mesh.topology
+            topology.create_entity_permutations()
+            perms = np.asarray(topology.get_facet_permutations())
+            self.perm[:] = perms[self.cells * 3 + self.local]   # 3 facets per triangle
+        self.coords = np.ascontiguousarray(cell_coords[self.cells].reshape(self.cells.shape[0], 9 * k))
+
+    @property
+    def size(self):
+        return self.cells.shape[0]
+
+    def coefficients(self, packed):
+        """The packed coefficients of the entities, one row each (both cells of a facet side by side)."""
+        w = np.asarray(packed[(self.kind, self.iid)])
+        if w.size == 0:
+            return np.zeros((self.size, 1))
+        return np.ascontiguousarray(w.reshape(self.size, -1))
+
+
+def _integrals(form):
+    """_Entities of every integral of ``form``."""
+    msh = form.mesh
+    gdm = msh.geometry.dofmap.array.reshape(-1, 3)
+    cell_coords = np.ascontiguousarray(msh.geometry.x[gdm].reshape(-1, 9))
+    return [_Entities(form, kind, iid, kernel, cell_coords)
+            for kind in sorted(form.integral_types, key=_UFCX_TYPE.get)
+            for iid, kernel in _kernels(form, kind).items()]
+
+
+def _unrolled_dofs(V):
+    """(n_cells, dofs per cell x block size) global dofs of V in element order (block-unrolled)."""
+    n_cells = V.mesh.topology.index_map(2).size_local
+    bs = V.dofmap.index_map_bs
+    dm = V.dofmap.list().array.reshape(n_cells, -1).astype(np.int64)
+    return (dm[:, :, None] * bs + np.arange(bs)[None, None, :]).reshape(n_cells, -1)
+
+
+def _subspace_of_dofs(V):
+    """Sub-space index of each element dof of the mixed space V (same on every cell, checked)."""
+    n_sub = V.element.num_sub_elements
+    if n_sub == 0 or V.dofmap.index_map_bs != 1:
+        raise ValueError("fast_assembly: facet_blocks needs a mixed function space")
+    n_cells = V.mesh.topology.index_map(2).size_local
+    dm = V.dofmap.list().array.reshape(n_cells, -1)
+    sub = np.full(dm.shape[1], -1)
+    for i in range(n_sub):
+        sdm = V.sub([i]).dofmap.list().array.reshape(n_cells, -1)
+        local = np.array([int(np.flatnonzero(dm[0] == d)[0]) for d in sdm[0]])
+        if not np.array_equal(dm[:, local], sdm):
+            raise ValueError(f"fast_assembly: sub-space {i} has no fixed place in the element dofs")
+        sub[local] = i
+    return sub
+
+
+def _kept_entries(ents, spaces, nd, facet_blocks):
+    """Flat indices of the inserted entries of the (nd[0], nd[1]) element tensors: all for cell
+    and exterior-facet integrals, and for interior facets those whose (test, trial) sub-spaces are
+    declared in ``facet_blocks`` (all when it is None). Also the (test, trial) sub-space of every
+    entry (None when all are kept)."""
+    if ents.kind != _INTERIOR_FACET or facet_blocks is None:
+        return np.arange(nd[0] * nd[1]), None
+    sub0, sub1 = (np.tile(_subspace_of_dofs(V), 2) for V in spaces)   # cell0 dofs, then cell1's
+    keep = np.zeros((nd[0], nd[1]), dtype=bool)
+    for a, b in facet_blocks:
+        keep |= (sub0[:, None] == a) & (sub1[None, :] == b)
+    blocks = np.stack(np.broadcast_arrays(sub0[:, None], sub1[None, :]), axis=-1).reshape(-1, 2)
+    return np.flatnonzero(keep.ravel()), blocks
+
+
+def _entry_rows_cols(rows, cols, take):
+    """Global (row, col) of the kept entries: arrays (n, n_kept)."""
+    nc = cols.shape[1]
+    return rows[:, take // nc], cols[:, take % nc]
+
+
+def _pattern(entries, nrow, ncol):
+    """CSR (indptr, indices) of the union of the (row, col) entries of all blocks."""
+    keys = np.unique(np.concatenate([(r * ncol + c).ravel() for r, c in entries]))
+    row, col = keys // ncol, keys % ncol
+    return np.searchsorted(row, np.arange(nrow + 1)), col
 
 
 @njit(cache=True)
-def _positions(cells_dofs0, cells_dofs1, bs0, bs1, indptr, indices, bc0, bc1):
-    """CSR value positions (n, nd0 * nd1) of the element entries of the given cells; -1 for the
-    entries in a Dirichlet row or column (bc0/bc1: 1 where a dof is constrained)."""
-    n, nn0 = cells_dofs0.shape
-    nn1 = cells_dofs1.shape[1]
-    nd0, nd1 = nn0 * bs0, nn1 * bs1
-    pos = np.empty((n, nd0 * nd1), dtype=np.int64)
-    for c in range(n):
-        for i in range(nn0):
-            for k in range(bs0):
-                row = cells_dofs0[c, i] * bs0 + k
-                lo, hi = indptr[row], indptr[row + 1]
-                for j in range(nn1):
-                    for m in range(bs1):
-                        col = cells_dofs1[c, j] * bs1 + m
-                        e = (i * bs0 + k) * nd1 + j * bs1 + m
-                        if bc0[row] or bc1[col]:
-                            pos[c, e] = -1
-                            continue
-                        q = lo + np.searchsorted(indices[lo:hi], col)
-                        if q >= hi or indices[q] != col:
-                            pos[c, e] = -2   # not in the pattern: reported by the caller
-                        else:
-                            pos[c, e] = q
+def _positions(rows, cols, indptr, indices, bc0, bc1):
+    """CSR value positions of the entries (rows[e, k], cols[e, k]); -1 in a Dirichlet row or column
+    (bc0/bc1: 1 where a dof is constrained), -2 if not in the pattern (reported by the caller)."""
+    pos = np.empty(rows.shape, dtype=np.int64)
+    for e in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            row, col = rows[e, k], cols[e, k]
+            if bc0[row] or bc1[col]:
+                pos[e, k] = -1
+                continue
+            lo, hi = indptr[row], indptr[row + 1]
+            q = lo + np.searchsorted(indices[lo:hi], col)
+            pos[e, k] = q if q < hi and indices[q] == col else -2
     return pos
 
 
-def _tabulate_body(kernel, buf, coeffs, consts, coords, entity, local_index, e, perm):
-    for k in range(buf.shape[1]):
-        buf[e, k] = 0.0
-    kernel(buf[e:e + 1].ctypes.data, coeffs[e:e + 1].ctypes.data, consts.ctypes.data,
-           coords[entity[e]:entity[e] + 1].ctypes.data, local_index[e:e + 1].ctypes.data, perm.ctypes.data)
+def _tabulate_body(kernel, buf, take, scratch, coeffs, consts, coords, local, perm, e):
+    """buf[e] = the kept entries ``take`` of the element tensor of entity e (computed in scratch;
+    straight into buf[e] when every entry is kept)."""
+    full = take.size == scratch.size
+    out = buf[e] if full else scratch
+    for k in range(out.size):
+        out[k] = 0.0   # the FFCx kernels add to A
+    kernel(out.ctypes.data, coeffs[e:e + 1].ctypes.data, consts.ctypes.data, coords[e:e + 1].ctypes.data,
+           local[e:e + 1].ctypes.data, perm[e:e + 1].ctypes.data)
+    if not full:
+        for k in range(take.size):
+            buf[e, k] = scratch[take[k]]
 
 
 _body = njit(inline="always")(_tabulate_body)
 
 
+_CHUNK = 64
+"""Entities per prange iteration of _tabulate_parallel (one scratch tensor allocated per chunk)."""
+
+
 @njit(parallel=True, cache=True)
-def _tabulate_parallel(kernel, buf, coeffs, consts, coords, entity, local_index):
-    """buf[e] = element tensor of entity e (a cell, or a facet of cell entity[e] with local
-    index local_index[e]); coords (n_cells, 9) the cells' coordinate dofs. Threads over e."""
-    perm = np.zeros(1, dtype=np.uint8)
-    for e in prange(buf.shape[0]):
-        _body(kernel, buf, coeffs, consts, coords, entity, local_index, e, perm)
+def _tabulate_parallel(kernel, buf, take, size, coeffs, consts, coords, local, perm):
+    """buf[e] = kept entries of the element tensor (``size`` entries) of entity e, threads over
+    chunks of _CHUNK entities."""
+    n = buf.shape[0]
+    for c in prange((n + _CHUNK - 1) // _CHUNK):
+        scratch = np.empty(size)
+        for e in range(c * _CHUNK, min(n, (c + 1) * _CHUNK)):
+            _body(kernel, buf, take, scratch, coeffs, consts, coords, local, perm, e)
 
 
 @njit(cache=True)
-def _tabulate_serial(kernel, buf, coeffs, consts, coords, entity, local_index):
+def _tabulate_serial(kernel, buf, take, size, coeffs, consts, coords, local, perm):
     """_tabulate_parallel on one thread, for the small blocks (P1 forms, facets)."""
-    perm = np.zeros(1, dtype=np.uint8)
+    scratch = np.empty(size)
     for e in range(buf.shape[0]):
-        _body(kernel, buf, coeffs, consts, coords, entity, local_index, e, perm)
+        _body(kernel, buf, take, scratch, coeffs, consts, coords, local, perm, e)
 
 
 # Element-tensor entries of a block from which the kernels run on the numba threads: the P2
@@ -157,37 +263,27 @@ def _tabulate_serial(kernel, buf, coeffs, consts, coords, entity, local_index):
 PARALLEL_MIN_ENTRIES = 100_000
 
 
-def _tabulate(kernel, buf, coeffs, consts, coords, entity, local_index):
-    run = _tabulate_parallel if buf.size >= PARALLEL_MIN_ENTRIES else _tabulate_serial
-    run(kernel, buf, coeffs, consts, coords, entity, local_index)
+def _tabulate(ents, buf, take, size, coeffs, consts):
+    """Kept element entries of every entity of ``ents`` into buf (n, take.size)."""
+    run = _tabulate_parallel if buf.shape[0] * size >= PARALLEL_MIN_ENTRIES else _tabulate_serial
+    run(ents.kernel, buf, take, size, coeffs, consts, ents.coords, ents.local, ents.perm)
 
 
 @njit(cache=True)
-def _lifting_entries(pos_all, cells_dofs0, cells_dofs1, bs0, bs1, bc1):
-    """(element, entry, row, col) of the element entries whose column is a Dirichlet dof."""
-    n, size = pos_all.shape
-    nn0, nn1 = cells_dofs0.shape[1], cells_dofs1.shape[1]
-    nd1 = nn1 * bs1
+def _lifting_entries(rows, cols, bc1):
+    """(entity, kept entry, row, col) of the entries whose column is a Dirichlet dof."""
     count = 0
-    for c in range(n):
-        for j in range(nn1):
-            for m in range(bs1):
-                if bc1[cells_dofs1[c, j] * bs1 + m]:
-                    count += nn0 * bs0
+    for e in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            if bc1[cols[e, k]]:
+                count += 1
     out = np.empty((count, 4), dtype=np.int64)
     q = 0
-    for c in range(n):
-        for i in range(nn0):
-            for k in range(bs0):
-                for j in range(nn1):
-                    for m in range(bs1):
-                        col = cells_dofs1[c, j] * bs1 + m
-                        if bc1[col]:
-                            out[q, 0] = c
-                            out[q, 1] = (i * bs0 + k) * nd1 + j * bs1 + m
-                            out[q, 2] = cells_dofs0[c, i] * bs0 + k
-                            out[q, 3] = col
-                            q += 1
+    for e in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            if bc1[cols[e, k]]:
+                out[q, 0], out[q, 1], out[q, 2], out[q, 3] = e, k, rows[e, k], cols[e, k]
+                q += 1
     return out
 
 
@@ -216,62 +312,81 @@ def _scatter(data, pos, buf):
                 data[p] += buf[e, k]
 
 
+class _MatrixBlock:
+    """One integral of a bilinear form: its entities, kept entries, their CSR positions and buffer."""
+
+    def __init__(self, ents, take, blocks, rows, cols, size):
+        self.ents, self.take, self.blocks, self.size = ents, take, blocks, size
+        self.rows, self.cols = rows, cols       # global (row, col) of the kept entries
+        self.pos = self.buf = self.lifting = None
+
+
 class FastMatrix:
     """The PETSc matrix ``A`` of the bilinear form ``form`` with Dirichlet conditions ``bcs``,
-    reassembled in place by ``assemble()``."""
+    reassembled in place by ``assemble()``.
 
-    def __init__(self, form, bcs):
+    ``facet_blocks``: the (test sub-space, trial sub-space) pairs of a mixed space that the
+    interior-facet integrals couple, e.g. [(3, 3), (3, 1)]; only these blocks of the facet element
+    tensors enter the pattern and the matrix (the first assemble() checks that the others are 0)."""
+
+    def __init__(self, form, bcs, facet_blocks=None):
         if not supported(form):
-            raise ValueError("fast_assembly: form not supported (parallel, interior facets, "
-                             "dof transformations or non-affine cells); use dolfinx's assembler")
+            raise ValueError("fast_assembly: form not supported (parallel, dof transformations or "
+                             "non-affine cells); use dolfinx's assembler")
         self.form, self.bcs = form, bcs
-        msh = form.mesh
+        self.facet_blocks = None if facet_blocks is None else [tuple(b) for b in facet_blocks]
         V0, V1 = form.function_spaces
-        ref = assemble_matrix(form, bcs=bcs)   # dolfinx's matrix: the pattern (and a check)
-        ref.assemble()
-        indptr, indices, _ = ref.getValuesCSR()
+        dofs0, dofs1 = _unrolled_dofs(V0), _unrolled_dofs(V1)
+        self.blocks = []
+        for ents in _integrals(form):
+            rows, cols = (d[ents.cells].reshape(ents.size, d.shape[1] * ents.cells.shape[1]) for d in (dofs0, dofs1))
+            size = rows.shape[1] * cols.shape[1]
+            take, blocks = _kept_entries(ents, (V0, V1), (rows.shape[1], cols.shape[1]), self.facet_blocks)
+            self.blocks.append(_MatrixBlock(ents, take, blocks, *_entry_rows_cols(rows, cols, take), size))
+        nrow = V0.dofmap.index_map.size_local * V0.dofmap.index_map_bs
+        ncol = V1.dofmap.index_map.size_local * V1.dofmap.index_map_bs
+        self._build_pattern(nrow, ncol)
+        bc0, bc1 = self._dirichlet_flags(nrow, ncol)
+        for blk in self.blocks:
+            blk.pos = _positions(blk.rows, blk.cols, self.indptr, self.indices, bc0, bc1)
+            if (blk.pos == -2).any():
+                raise RuntimeError("fast_assembly: an element entry is outside the sparsity pattern")
+            blk.buf = np.empty(blk.pos.shape, dtype=PETSc.ScalarType)
+            blk.lifting = _lifting_entries(blk.rows, blk.cols, bc1)
+        self.lifting = [(blk.lifting, blk.buf) for blk in self.blocks]
+        self.A = PETSc.Mat().createAIJWithArrays((nrow, ncol), (self.indptr, self.indices, self.data),
+                                                 comm=PETSc.COMM_SELF)
+        self.A.assemble()
+        self._check_shared()
+        self._checked = False
+
+    def _build_pattern(self, nrow, ncol):
+        """CSR pattern: every kept element entry (dolfinx builds its pattern from the same dofs)."""
+        indptr, col = _pattern([(blk.rows, blk.cols) for blk in self.blocks], nrow, ncol)
         self.indptr = np.ascontiguousarray(indptr, dtype=PETSc.IntType)
-        self.indices = np.ascontiguousarray(indices, dtype=PETSc.IntType)
+        self.indices = np.ascontiguousarray(col, dtype=PETSc.IntType)
         self.data = np.zeros(self.indices.size, dtype=PETSc.ScalarType)
-        nrow, ncol = ref.getSize()
-        ref.destroy()
+
+    def _dirichlet_flags(self, nrow, ncol):
+        """1 on the constrained rows/cols; the positions of the diagonal of the constrained rows."""
+        V0, V1 = self.form.function_spaces
         bc0, bc1 = np.zeros(nrow, dtype=np.int8), np.zeros(ncol, dtype=np.int8)
-        diag = []
-        for bc in bcs:
+        for bc in self.bcs:
             dofs = bc.dof_indices()[0]
             if V0.contains(bc.function_space):
                 bc0[dofs] = 1
             if V1.contains(bc.function_space):
                 bc1[dofs] = 1
+        diag = []
         if V0.contains(V1) and V1.contains(V0):
-            rows = np.flatnonzero(bc0)
-            for r in rows:
+            for r in np.flatnonzero(bc0):
                 lo, hi = self.indptr[r], self.indptr[r + 1]
                 q = lo + np.searchsorted(self.indices[lo:hi], r)
                 if q >= hi or self.indices[q] != r:
                     raise ValueError(f"fast_assembly: no diagonal entry in row {r}")
                 diag.append(q)
         self.diag = np.asarray(diag, dtype=np.int64)
-        gdm = msh.geometry.dofmap.array.reshape(-1, 3)
-        self.coords = np.ascontiguousarray(msh.geometry.x[gdm].reshape(-1, 9))
-        n_cells = gdm.shape[0]
-        dm0 = V0.dofmap.list().array.reshape(n_cells, -1)
-        dm1 = V1.dofmap.list().array.reshape(n_cells, -1)
-        bs0, bs1 = V0.dofmap.index_map_bs, V1.dofmap.index_map_bs
-        self.blocks = []   # (integral type, id, kernel, cells, local index, positions, buffer)
-        self.lifting = []  # (entries with a Dirichlet column, buffer) per block
-        for kind, iid, kernel, cells, local in _integrals(form, n_cells):
-            d0, d1 = np.ascontiguousarray(dm0[cells]), np.ascontiguousarray(dm1[cells])
-            pos = _positions(d0, d1, bs0, bs1, self.indptr, self.indices, bc0, bc1)
-            if (pos == -2).any():
-                raise ValueError("fast_assembly: an element entry is outside dolfinx's sparsity pattern")
-            buf = np.empty(pos.shape, dtype=PETSc.ScalarType)
-            self.blocks.append((kind, iid, kernel, cells, local, pos, buf))
-            self.lifting.append((_lifting_entries(pos, d0, d1, bs0, bs1, bc1), buf))
-        self.A = PETSc.Mat().createAIJWithArrays((nrow, ncol), (self.indptr, self.indices, self.data),
-                                                 comm=PETSc.COMM_SELF)
-        self.A.assemble()
-        self._check_shared()
+        return bc0, bc1
 
     def _check_shared(self):
         """The matrix must read ``self.data`` (no copy made by petsc4py)."""
@@ -286,20 +401,63 @@ class FastMatrix:
                 raise RuntimeError("fast_assembly: PETSc copied the value array")
 
     def assemble(self):
-        """Reassemble ``A`` from the current coefficients and constants."""
+        """Reassemble ``A`` from the current coefficients and constants (checked the first time)."""
         form = self.form
         coeffs = cpp.fem.pack_coefficients(form)
         consts = np.ascontiguousarray(cpp.fem.pack_constants(form))
+        if not self._checked:
+            self._check_skipped(coeffs, consts)
         self.data[:] = 0.0
-        for kind, iid, kernel, cells, local, pos, buf in self.blocks:
-            w = np.ascontiguousarray(coeffs[(kind, iid)])
-            if w.shape[1] == 0:
-                w = np.zeros((buf.shape[0], 1))
-            _tabulate(kernel, buf, w, consts, self.coords, cells, local)
-            _scatter(self.data, pos, buf)
+        for blk in self.blocks:
+            _tabulate(blk.ents, blk.buf, blk.take, blk.size, blk.ents.coefficients(coeffs), consts)
+            _scatter(self.data, blk.pos, blk.buf)
         self.data[self.diag] = 1.0
         self.A.assemble()   # MatAssemblyEnd: a new state, so the preconditioner is rebuilt
+        if not self._checked:
+            self._check_against_dolfinx()
+            self._checked = True
         return self.A
+
+    def _check_skipped(self, coeffs, consts):
+        """ValueError if an undeclared (test, trial) block of a facet tensor has a nonzero entry."""
+        for blk in self.blocks:
+            if blk.blocks is None:
+                continue
+            full = np.empty((blk.ents.size, blk.size), dtype=PETSc.ScalarType)
+            _tabulate(blk.ents, full, np.arange(blk.size), blk.size, blk.ents.coefficients(coeffs), consts)
+            skipped = np.ones(blk.size, dtype=bool)
+            skipped[blk.take] = False
+            for a, b in sorted({tuple(x) for x in blk.blocks[skipped]}):
+                where = skipped & (blk.blocks[:, 0] == a) & (blk.blocks[:, 1] == b)
+                worst = float(np.abs(full[:, where]).max(initial=0.0))
+                if worst != 0.0:
+                    raise ValueError(f"fast_assembly: the interior-facet integral couples test sub-space {a} "
+                                     f"to trial sub-space {b} (|entry| up to {worst:.3e}), a block not in "
+                                     f"facet_blocks={self.facet_blocks}")
+
+    def _check_against_dolfinx(self):
+        """RuntimeError unless A equals dolfinx's assemble_matrix of the form on A's pattern to
+        CHECK_RTOL, with dolfinx's entries outside that pattern all zero."""
+        ref = assemble_matrix(self.form, bcs=self.bcs)
+        ref.assemble()
+        rp, rj, rv = ref.getValuesCSR()
+        ref.destroy()
+        ncol = self.A.getSize()[1]
+        ref_keys = np.repeat(np.arange(rp.size - 1), np.diff(rp)) * ncol + rj
+        keys = np.repeat(np.arange(self.indptr.size - 1), np.diff(self.indptr)) * ncol + self.indices
+        at = np.searchsorted(ref_keys, keys)
+        scale = max(float(np.abs(rv).max()), 1e-300) if rv.size else 1.0
+        if np.any(at >= ref_keys.size) or np.any(ref_keys[np.minimum(at, ref_keys.size - 1)] != keys):
+            mismatch = np.inf
+        else:
+            extra = np.ones(rv.size, dtype=bool)
+            extra[at] = False
+            values = self.A.getValuesCSR()[2]
+            mismatch = max(float(np.abs(values - rv[at]).max(initial=0.0)),
+                           float(np.abs(rv[extra]).max(initial=0.0)))
+        if not mismatch <= CHECK_RTOL * scale:
+            raise RuntimeError(f"fast_assembly: matrix differs from dolfinx's by {mismatch:.3e} "
+                               f"(max |entry| {scale:.3e})")
 
 
 class FastVector:
@@ -313,20 +471,14 @@ class FastVector:
         if not supported_linear(form):
             raise ValueError("fast_assembly: linear form not supported; use dolfinx's assembler")
         self.form, self.matrix, self.bcs = form, matrix, list(bcs)
-        msh = form.mesh
         (V,) = form.function_spaces
-        gdm = msh.geometry.dofmap.array.reshape(-1, 3)
-        self.coords = np.ascontiguousarray(msh.geometry.x[gdm].reshape(-1, 9))
-        n_cells = gdm.shape[0]
-        bs = V.dofmap.index_map_bs
-        dm = V.dofmap.list().array.reshape(n_cells, -1)
-        unrolled = (dm[:, :, None] * bs + np.arange(bs)[None, None, :]).reshape(n_cells, -1)
-        self.size = bs * (V.dofmap.index_map.size_local + V.dofmap.index_map.num_ghosts)
+        unrolled = _unrolled_dofs(V)
+        self.size = V.dofmap.index_map_bs * (V.dofmap.index_map.size_local + V.dofmap.index_map.num_ghosts)
         self.blocks = []
-        for kind, iid, kernel, cells, local in _integrals(form, n_cells):
-            dofs = np.ascontiguousarray(unrolled[cells], dtype=np.int64)
+        for ents in _integrals(form):
+            dofs = np.ascontiguousarray(unrolled[ents.cells].reshape(ents.size, unrolled.shape[1]))
             buf = np.empty(dofs.shape, dtype=PETSc.ScalarType)
-            self.blocks.append((kind, iid, kernel, cells, local, dofs, buf))
+            self.blocks.append((ents, np.arange(dofs.shape[1]), dofs, buf))
         self.g = np.zeros(self.size, dtype=PETSc.ScalarType)
 
     def assemble(self, b):
@@ -335,11 +487,8 @@ class FastVector:
         coeffs = cpp.fem.pack_coefficients(form)
         consts = np.ascontiguousarray(cpp.fem.pack_constants(form))
         b[:] = 0.0
-        for kind, iid, kernel, cells, local, dofs, buf in self.blocks:
-            w = np.ascontiguousarray(coeffs[(kind, iid)])
-            if w.shape[1] == 0:
-                w = np.zeros((buf.shape[0], 1))
-            _tabulate(kernel, buf, w, consts, self.coords, cells, local)
+        for ents, take, dofs, buf in self.blocks:
+            _tabulate(ents, buf, take, take.size, ents.coefficients(coeffs), consts)
             _scatter_vector(b, dofs, buf)
         if self.matrix is not None and self.bcs:
             self.g[:] = 0.0
@@ -347,4 +496,3 @@ class FastVector:
             for entries, buf in self.matrix.lifting:
                 _lift(b, entries, buf, self.g)
         return b
-

@@ -12,7 +12,8 @@ backtracking line search), with the algebraic granular temperature of the new st
 transported granular temperature (GranularTemperaturePDE) the step uses the Theta of the previous
 step, and each accepted step is followed by one linear DG0 step of the granular energy balance
 (tfm.granular_energy_step) from the new state. Each Newton
-correction solves the assembled Jacobian by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
+correction solves the assembled Jacobian (coupling.fast_assembly in serial runs, with only the
+SOLIDS_FLUX_BLOCKS of the interior-facet terms in its pattern) by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
 true residual: an inexact Newton step) preconditioned by an LU factorisation (MUMPS, pivoting, its
 own fill-reducing ordering) of the Jacobian of an earlier iterate, often of an earlier step. The
 factorisation (2 s for the 24k unknowns of zhao2008-slot at d_m/d_p = 4, against 0.3 s for
@@ -43,6 +44,7 @@ from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, c
 from mpi4py import MPI
 from petsc4py import PETSc
 
+from coupling.fast_assembly import FastMatrix, supported as fast_assembly_supported
 from meshes import tags
 from tfm.closures.algebraic_temperature import algebraic_granular_temperature
 from tfm.closures.johnson_jackson_wall import wall_shear_coefficient
@@ -138,8 +140,19 @@ def _constants(mesh, params):
     return c
 
 
+GAS_VELOCITY, SOLIDS_VELOCITY, PRESSURE, SOLIDS_FRACTION = range(4)
+"""Sub-space indices of the fields in mixed_space."""
+
+SOLIDS_FLUX_BLOCKS = ((SOLIDS_FRACTION, SOLIDS_FRACTION), (SOLIDS_FRACTION, SOLIDS_VELOCITY))
+"""(test, trial) sub-spaces coupled by the only interior-facet integral of the Jacobian, the upwind
+flux of the solids continuity (tfm.solids_continuity.upwind_flux_form: tested by alpha_s, a function
+of alpha_s and u_s). The fast Jacobian (coupling.fast_assembly) inserts only these blocks of the facet
+tensors: 317k nonzeros on zhao2008-slot P1-P1 instead of dolfinx's 554k."""
+
+
 def mixed_space(mesh, velocity_degree=2):
-    """W = (u_g Pk vector, u_s Pk vector, p P1, alpha_s DG0), k = velocity_degree."""
+    """W = (u_g Pk vector, u_s Pk vector, p P1, alpha_s DG0), k = velocity_degree, in the order of
+    GAS_VELOCITY, SOLIDS_VELOCITY, PRESSURE, SOLIDS_FRACTION."""
     cell = mesh.ufl_cell()
     vec = ufl.VectorElement("CG", cell, velocity_degree)
     return fem.FunctionSpace(mesh, ufl.MixedElement([vec, vec, ufl.FiniteElement("CG", cell, 1),
@@ -150,13 +163,25 @@ class _NewtonProblem:
     """F and J callbacks of PETSc SNES for the residual F(w) with Dirichlet conditions bcs.
 
     J assembles the Jacobian A at every Newton iterate; the preconditioner matrix P is a copy of A
-    taken only when ``refresh()`` says so (P unchanged: PETSc keeps its factorisation)."""
+    taken only when ``refresh()`` says so (P unchanged: PETSc keeps its factorisation).
 
-    def __init__(self, residual, w, bcs, refresh=lambda: True):
+    In serial runs A is assembled by coupling.fast_assembly.FastMatrix (``fast``) with only the
+    ``facet_blocks`` of the interior-facet integrals in its pattern (same values as dolfinx's, about
+    half the nonzeros, so a cheaper assembly, LU and triangular solves); ``fast`` is None in MPI
+    runs, which keep dolfinx's assembler and pattern. F is dolfinx's in both."""
+
+    def __init__(self, residual, w, bcs, refresh=lambda: True, facet_blocks=None):
         self.w, self.bcs = w, bcs
         self.refresh = refresh
         self.L = fem.form(residual)
         self.a = fem.form(ufl.derivative(residual, w, ufl.TrialFunction(w.function_space)))
+        self.fast = FastMatrix(self.a, bcs, facet_blocks) if fast_assembly_supported(self.a) else None
+
+    def matrices(self):
+        """(A, P) for SNES: the FastMatrix and a matrix of its pattern, or dolfinx's matrices."""
+        if self.fast is not None:
+            return self.fast.A, self.fast.A.duplicate(copy=True)
+        return create_matrix(self.a), create_matrix(self.a)
 
     def F(self, snes, x, b):
         x.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
@@ -170,9 +195,12 @@ class _NewtonProblem:
         set_bc(b, self.bcs, x, -1.0)
 
     def J(self, snes, x, A, P):
-        A.zeroEntries()
-        assemble_matrix(A, self.a, bcs=self.bcs)
-        A.assemble()
+        if self.fast is not None:
+            self.fast.assemble()   # into A, which is self.fast.A
+        else:
+            A.zeroEntries()
+            assemble_matrix(A, self.a, bcs=self.bcs)
+            A.assemble()
         if P.handle != A.handle and self.refresh():
             if P.assembled:
                 A.copy(P, structure=PETSc.Mat.Structure.SAME_NONZERO_PATTERN)
@@ -213,7 +241,8 @@ class TFMSolver:
         self._stale_used = False
         self._always_refactor = False
         self.factorisations = 0
-        self._problem = _NewtonProblem(residual, self.w, self.bcs, refresh=self._refresh_factor)
+        self._problem = _NewtonProblem(residual, self.w, self.bcs, refresh=self._refresh_factor,
+                                       facet_blocks=SOLIDS_FLUX_BLOCKS)
         self._snes = self._make_snes(newton_rtol, newton_atol, newton_max_it)
         if self.transported_theta:
             self.granular_energy = GranularEnergyStep(self.w, self.w_n, self.theta, self.c, params.closures,
@@ -287,8 +316,7 @@ class TFMSolver:
     def _make_snes(self, rtol, atol, max_it):
         snes = PETSc.SNES().create(self.mesh.comm)
         b = create_vector(self._problem.L)
-        A = create_matrix(self._problem.a)
-        P = create_matrix(self._problem.a)
+        A, P = self._problem.matrices()
         snes.setFunction(self._problem.F, b)
         snes.setJacobian(self._problem.J, A, P)
         prefix = f"tfm_{id(self)}_"

@@ -1,16 +1,21 @@
-"""coupling.fast_assembly against dolfinx's own assembly of the gas forms, and the numba CFL
-against the UFL expression it replaced."""
+"""coupling.fast_assembly against dolfinx's own assembly of the gas forms and of a mixed Jacobian with
+an interior-facet upwind flux (declared facet blocks), and the numba CFL against the UFL expression
+it replaced."""
 import numpy as np
 import pytest
 import ufl
 from dolfinx import fem
+from dolfinx import mesh as dmesh
 from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, set_bc
+from mpi4py import MPI
 from petsc4py import PETSc
 
 from coupling.fast_assembly import FastMatrix, FastVector, supported, supported_linear
 from coupling.gas_vans import VansGas
 from coupling.params import GasParams
 from coupling.rectangle_mesh import tagged_rectangle
+from meshes.tags import INLET, OUTLET, WALL
+from tfm.solids_continuity import upwind_flux_form
 
 
 def _gas(degree=2, wall="no-slip"):
@@ -98,12 +103,80 @@ def test_cfl_equals_the_ufl_expression(degree):
 
 
 def test_unsupported_forms_are_refused():
-    msh, _ = tagged_rectangle(0.02, 0.04, 2, 4)
-    V = fem.FunctionSpace(msh, ("CG", 1))
+    quads = dmesh.create_rectangle(MPI.COMM_SELF, [np.zeros(2), np.ones(2)], [2, 2], dmesh.CellType.quadrilateral)
+    V = fem.FunctionSpace(quads, ("CG", 1))
     u, v = ufl.TrialFunction(V), ufl.TestFunction(V)
-    interior = fem.form(ufl.avg(u) * ufl.avg(v) * ufl.dS)
-    assert not supported(interior)
+    non_affine = fem.form(u * v * ufl.dx)
+    assert not supported(non_affine)
     with pytest.raises(ValueError, match="not supported"):
-        FastMatrix(interior, [])
+        FastMatrix(non_affine, [])
+    msh, _ = tagged_rectangle(0.02, 0.04, 2, 4)
+    v = ufl.TestFunction(fem.FunctionSpace(msh, ("CG", 1)))
     with pytest.raises(ValueError, match="not supported"):
         FastVector(fem.form(ufl.avg(v) * ufl.dS))
+
+
+def _upwind_jacobian():
+    """Jacobian of a mixed (u P1 vector, p P1, alpha DG0) residual whose interior-facet terms are
+    tested by alpha only: the upwind flux of tfm.solids_continuity with the unknown alpha and u
+    (both Newton unknowns, as in the TFM) at a state where u.n changes sign across the mesh, and
+    u(+).u(-) jump(r), of degree 2 so that the two facet quadrature points of the two cells must be
+    matched by the facet permutations. u fixed on the floor. Returns (J form, bcs, sub-space index
+    of u, of alpha)."""
+    msh, ft = tagged_rectangle(0.02, 0.04, 5, 9)
+    cell = msh.ufl_cell()
+    W = fem.FunctionSpace(msh, ufl.MixedElement([ufl.VectorElement("CG", cell, 1), ufl.FiniteElement("CG", cell, 1),
+                                                 ufl.FiniteElement("DG", cell, 0)]))
+    w = fem.Function(W)
+    rng = np.random.default_rng(7)
+    w.x.array[:] = rng.uniform(-1.0, 1.0, w.x.array.size)
+    alpha_dofs = W.sub(2).collapse()[1]
+    w.x.array[alpha_dofs] = rng.uniform(0.0, 0.6, len(alpha_dofs))
+    u, p, alpha = ufl.split(w)
+    v, q, r = ufl.TestFunctions(W)
+    ds = ufl.Measure("ds", domain=msh, subdomain_data=ft)
+    residual = (alpha * r * ufl.dx + upwind_flux_form(alpha, r, u, ds(OUTLET))
+                + 0.1 * ufl.dot(u("+"), u("-")) * ufl.jump(r) * ufl.dS
+                + (1.0 + alpha ** 2) * ufl.inner(ufl.grad(u), ufl.grad(v)) * ufl.dx - p * ufl.div(v) * ufl.dx
+                + ufl.div(u) * q * ufl.dx + alpha * ufl.dot(u, v) * ds(WALL))
+    J = fem.form(ufl.derivative(residual, w, ufl.TrialFunction(W)))
+    V, _ = W.sub(0).collapse()
+    floor = fem.locate_dofs_topological((W.sub(0), V), 1, ft.find(INLET))
+    return J, [fem.dirichletbc(fem.Function(V), floor, W.sub(0))], 0, 2
+
+
+def _entries(A):
+    """{(row, col): value} of an assembled PETSc matrix."""
+    indptr, indices, values = A.getValuesCSR()
+    rows = np.repeat(np.arange(indptr.size - 1), np.diff(indptr))
+    return dict(zip(zip(rows.tolist(), indices.tolist()), values.tolist()))
+
+
+@pytest.mark.parametrize("threads", [False, True])
+def test_interior_facet_blocks_equal_dolfinx_with_fewer_nonzeros(threads, monkeypatch):
+    """Against dolfinx's assemble_matrix of the same Jacobian: equal entry by entry (dolfinx's
+    entries outside the declared blocks are zeros), and fewer nonzeros."""
+    from coupling import fast_assembly
+    monkeypatch.setattr(fast_assembly, "PARALLEL_MIN_ENTRIES", 0 if threads else 10 ** 12)
+    J, bcs, U, ALPHA = _upwind_jacobian()
+    fast = FastMatrix(J, bcs, facet_blocks=[(ALPHA, ALPHA), (ALPHA, U)])
+    fast.assemble()
+    ref = assemble_matrix(J, bcs=bcs)
+    ref.assemble()
+    mine, theirs = _entries(fast.A), _entries(ref)
+    scale = max(abs(x) for x in theirs.values())
+    assert set(mine) <= set(theirs)
+    assert max(abs(mine.get(k, 0.0) - x) for k, x in theirs.items()) <= 1e-12 * scale
+    assert fast.A.getInfo()["nz_used"] < 0.8 * ref.getInfo()["nz_used"]
+    assert max(abs(mine[k]) for k in mine if k[0] != k[1]) > 0.0
+    full = FastMatrix(J, bcs)          # no declared blocks: dolfinx's whole facet tensors
+    full.assemble()
+    assert full.A.getInfo()["nz_used"] == ref.getInfo()["nz_used"]
+
+
+def test_undeclared_facet_coupling_is_refused():
+    """The upwind flux depends on u: declaring only the (alpha, alpha) block must fail."""
+    J, bcs, U, ALPHA = _upwind_jacobian()
+    fast = FastMatrix(J, bcs, facet_blocks=[(ALPHA, ALPHA)])
+    with pytest.raises(ValueError, match=f"test sub-space {ALPHA} to trial sub-space {U}"):
+        fast.assemble()
