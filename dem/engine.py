@@ -72,7 +72,10 @@ class Simulation:
         self._check_domain("start")
         reach = config.skin + (config.cohesion.rupture_distance() if config.cohesion is not None else 0.0)
         self.skin = config.skin
-        self.sort_every = 10
+        # renumber in cell order at every rebuild: on the settled bench beds (dem-bench.md) a bed
+        # in cell order runs 5-8 % faster per particle-step at 4k-128k, and the renumbering itself
+        # did not show in the timings (sorted at every build: 119.7 ns against 118.6 ns at 64k)
+        self.sort_every = 1
         self.nlist = NeighbourList(n, reach, config.cohesion is not None, self.tris.shape[0])
         self._no_ext = np.zeros((0, 3))
         self._wscr = np.zeros((0, 0, 7))
