@@ -15,7 +15,7 @@ Public API (one idea per module):
   dem.verification      CASES: name -> function(**overrides) -> [record]
   dem.errors            OverlapError, NonFiniteError, EscapedParticleError, TimeStepError
 Kernels: dem.kernel_template (force kernel and compiled step loop), dem.kernel_factory
-(per-configuration build), dem.integrator (velocity Verlet, the reference kicks), dem.neighbour_cells
+(per-configuration build), dem.neighbour_cells
 (cell + half Verlet lists in CSR rows, chunk plan of the threads), dem.wall_grid (cell grid of the
 triangle walls), contact/friction/cohesion law functions in dem.contact_linear, dem.contact_hertz,
 dem.friction_coulomb, dem.friction_dshf, dem.rolling_friction, dem.cohesion_liquid_bridge,

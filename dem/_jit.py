@@ -2,10 +2,10 @@
 
 FASTMATH keeps only flags that cannot hide a NaN or reorder a comparison: fused multiply-add
 contraction and reciprocal approximation of divisions. 'nnan'/'ninf' are never used, because the
-integrator must see NaNs to report them.
+step loop (kernel_template.advance) must see NaNs to report them.
 
 The particle kernels and the law functions they call use error_model="numpy": a division by zero
-gives inf/NaN (which the integrator's checks report, naming the particle) instead of raising, so
+gives inf/NaN (which the step loop's checks report, naming the particle) instead of raising, so
 the law functions cannot raise, the compiler inlines them into the kernel loops and no reference
 counting is done around them (measured here: the Coulomb history spring called out of line with
 refcounts around it cost about 60 ns per contact).

@@ -2,7 +2,7 @@
 
 ``Simulation(config, x)`` validates the step (dem.timestep), refuses initial overlaps beyond
 config.overlap_threshold, builds the kernels for the configuration's effects only
-(dem.kernel_factory) and advances by velocity Verlet (dem.integrator's scheme). The steps run
+(dem.kernel_factory) and advances by velocity Verlet (kernel_template.advance). The steps run
 inside one compiled call (``advance`` of the kernel module), which returns to Python only to rebuild
 the neighbour list, to remove particles above the outlet, to report a bad particle, for a callback
 or a checkpoint. After every drift it checks for NaN/escaped particles (raises naming step and

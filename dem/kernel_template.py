@@ -10,8 +10,8 @@ Pairs come from the half list of dem.neighbour_cells (CSR rows: the partners j >
 are nbr[nstart[i]:nstart[i+1]]): each contact is computed once, the partner gets the reaction. The
 particles are cut into chunks (bounds) that threads run in parallel without races: a chunk writes
 its own particles' forces, and the reactions on partners beyond it into its halo (hf, ht), folded in
-before the next kick. ``advance`` runs many velocity-Verlet steps per call (the kicks of
-dem.integrator, bit for bit) and returns to Python only when a step needs it (rebuild, outlet,
+before the next kick. ``advance`` runs many velocity-Verlet steps per call (equal, bit for bit, to the scheme written out
+in numpy in tests/dem/test_chunks.py) and returns to Python only when a step needs it (rebuild, outlet,
 bad particle). The law functions take and return scalars only (no arrays, no exceptions:
 error_model="numpy"), so that they inline without reference counting.
 
@@ -317,11 +317,15 @@ def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
             x, v, w, rad, mass, inertia, nbr, nstart, hist, bridge, planes, phist, pmask,
             tris, tnorm, wnbr, wnn, whist, wscr, pp, pw, gx, gy, gz, dt, f, tq,
             bounds, hlen, hf, ht, ext_f, ext_tq):
-    """Up to nmax velocity-Verlet steps in one call (see dem.integrator for the scheme).
+    """Up to nmax steps of velocity Verlet (symplectic, second order) in one call: v += dt/2 F/m;
+    x += dt v; F from the new x and the half-step v (velocity-dependent contact terms use it, as in
+    LAMMPS' nve); v += dt/2 F/m; the angular velocity the same with T/I (spheres, I = 2/5 m r^2, no
+    orientation tracked), only when rotation is on.
 
     Per step: one pass over particles (the halos of the last force call folded in, the final kick
     v += dt/2 F/m of the previous step, the first kick and the drift x += dt v of this one, and the
-    checks), then the force kernel. The kicks are exactly those of dem.integrator, in the same order.
+    checks), then the force kernel. No fast-math flags (dem._jit.FASTMATH is for the law
+    functions): the steps equal the plain scheme to the last bit and NaNs stay visible.
     drifted != 0: the caller stopped after a drift (event) and the forces of that step are still
     to be computed. Returns (drifts done, stopped after a drift (1) or clean (0), largest squared
     displacement since xref, number of bad (non-finite or out-of-domain) particles, number above

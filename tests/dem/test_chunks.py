@@ -100,29 +100,34 @@ def test_serial_equals_threaded_run(chunks):
     np.testing.assert_array_equal(a.w, b.w)
 
 
+def _verlet_by_hand(sim, steps):
+    """Velocity Verlet written out in numpy, the independent reference: v += dt/2 F/m, x += dt v,
+    F from the new x (and the half-step v), v += dt/2 F/m; with rotation w += dt/2 T/I at both
+    kicks (spheres: orientation is not tracked). The same operations in the same order as the
+    engine's compiled loop, so equal to the last bit."""
+    h, dt = 0.5 * sim.dt, sim.dt
+    im, ii = sim.inv_mass[:, None], sim.inv_inertia[:, None]
+    for _ in range(steps):
+        sim.v += h * sim.f * im
+        if sim.flags.rotation:
+            sim.w += h * sim.tq * ii
+        sim.x += dt * sim.v
+        sim._forces()
+        sim.v += h * sim.f * im
+        if sim.flags.rotation:
+            sim.w += h * sim.tq * ii
+
+
 @pytest.mark.parametrize("rotation", [True, False])
-def test_fused_steps_equal_the_reference_integrator(rotation):
-    """The engine's compiled step loop (kernel_template.advance) does exactly dem.integrator's
-    velocity-Verlet kicks and drift around the force kernel: bit for bit."""
-    from dem import integrator
+def test_fused_steps_equal_velocity_verlet_by_hand(rotation):
+    """The engine's compiled step loop (kernel_template.advance) does exactly the velocity-Verlet
+    kicks and drift of _verlet_by_hand around the force kernel: bit for bit."""
     cfg, x = _bed(n=300, seed=11, rotation=rotation)
     a = Simulation(cfg, x)
     a.run(20000)                                      # a bed at rest, in contact
     b = Simulation.from_state(cfg, a.state(), history={k: np.copy(v) for k, v in a.history().items()})
     a.run(30)
-    dt = b.dt
-    for _ in range(30):
-        if rotation:
-            _, bad, _ = integrator.first_half_rot(b.x, b.v, b.w, b.f, b.tq, b.inv_mass, b.inv_inertia, dt,
-                                                  b.xref, b.lo, b.hi, b.outlet_z)
-        else:
-            _, bad, _ = integrator.first_half(b.x, b.v, b.f, b.inv_mass, dt, b.xref, b.lo, b.hi, b.outlet_z)
-        assert bad == 0
-        b._forces()
-        if rotation:
-            integrator.second_half_rot(b.v, b.w, b.f, b.tq, b.inv_mass, b.inv_inertia, dt)
-        else:
-            integrator.second_half(b.v, b.f, b.inv_mass, dt)
+    _verlet_by_hand(b, 30)
     assert a.nlist.builds == b.nlist.builds                 # no rebuild in between (else compare after it)
     np.testing.assert_array_equal(a.x, b.x)
     np.testing.assert_array_equal(a.v, b.v)
