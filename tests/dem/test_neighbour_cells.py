@@ -21,6 +21,17 @@ def _rows(nl):
     return [set(nl.nbr[nl.row(i)].tolist()) for i in range(nl.start.shape[0] - 1)]
 
 
+def _random_bed(n, seed, cohesion):
+    """n spheres of 1 mm radius at random in a 2 cm cube (overlaps allowed), listed with a 0.5 mm
+    skin; returns the generator for the test's further draws."""
+    rng = np.random.default_rng(seed)
+    x = rng.random((n, 3)) * 0.02
+    r = np.full(n, 1e-3)
+    nl = NeighbourList(n, reach=0.5e-3, cohesion=cohesion, n_tri=0)
+    nl.build(x, r, *_empty_tris())
+    return rng, x, r, nl
+
+
 def test_half_list_matches_brute_force_polydisperse():
     rng = np.random.default_rng(3)
     n = 600
@@ -36,12 +47,8 @@ def test_half_list_matches_brute_force_polydisperse():
 
 
 def test_pairs_in_contact_come_first_in_their_row():
-    rng = np.random.default_rng(9)
     n = 800
-    x = rng.random((n, 3)) * 0.02
-    r = np.full(n, 1e-3)
-    nl = NeighbourList(n, reach=0.5e-3, cohesion=False, n_tri=0)
-    nl.build(x, r, *_empty_tris())
+    rng, x, r, nl = _random_bed(n, 9, False)
     mixed = 0
     for i in range(n):
         js = nl.nbr[nl.row(i)]
@@ -52,12 +59,8 @@ def test_pairs_in_contact_come_first_in_their_row():
 
 
 def test_history_follows_the_pair_across_rebuilds():
-    rng = np.random.default_rng(4)
     n = 300
-    x = rng.random((n, 3)) * 0.02
-    r = np.full(n, 1e-3)
-    nl = NeighbourList(n, reach=0.5e-3, cohesion=True, n_tri=0)
-    nl.build(x, r, *_empty_tris())
+    rng, x, r, nl = _random_bed(n, 4, True)
     for i in range(n):                      # history value encodes the pair
         for e in range(*nl.row(i).indices(nl.nbr.shape[0])):
             nl.hist[e] = (i, nl.nbr[e], 1.0)
@@ -77,12 +80,8 @@ def test_history_follows_the_pair_across_rebuilds():
 def test_history_follows_the_pair_through_renumbering():
     """After a renumbering a pair may change rows: its spring comes along with the opposite sign
     (it is stored from the row particle's side), its bridge flag unchanged."""
-    rng = np.random.default_rng(6)
     n = 300
-    x = rng.random((n, 3)) * 0.02
-    r = np.full(n, 1e-3)
-    nl = NeighbourList(n, reach=0.5e-3, cohesion=True, n_tri=0)
-    nl.build(x, r, *_empty_tris())
+    rng, x, r, nl = _random_bed(n, 6, True)
     spring = {}
     for i in range(n):
         for e in range(*nl.row(i).indices(nl.nbr.shape[0])):
