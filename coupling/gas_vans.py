@@ -22,7 +22,11 @@ Fractional step (incremental pressure correction, IPCS), with A = rho eps/dt + b
 3. correction: A u^{n+1} = A u* - c_p grad phi (L2 projection), p^{n+1} = p^n + phi.
 Including beta in A keeps the projection consistent in dense beds where beta dt/(rho eps) >> 1.
 
-Boundaries (meshes.tags): INLET u = -U(t) n (U ramped linearly), OUTLET p = 0 with backflow
+Boundaries (meshes.tags): INLET u = -U(t)/eps_in n, U the superficial inlet velocity (ramped
+linearly) and eps_in = int_inlet eps ds / |inlet| the mean void fraction on the inlet, so that the
+volume flux int_inlet eps u.n ds = -U |inlet| is the orifice's whatever the particles resting on
+it (the gas comes through the open orifice, eps = 1 there; seed 003 section 3: U_in = 85 m/s
+through the 2 mm x 20 mm orifice). OUTLET p = 0 with backflow
 stabilisation, WALL no-slip or slip (penalty on u.n). 2D planar meshes (x-z).
 """
 from __future__ import annotations
@@ -229,6 +233,7 @@ class VansGas:
         self._functions()
         self._constants()
         self.n_in = inlet_normal(msh, facet_tags)
+        self._inlet_measure(facet_tags)
         self.z_out = outlet_height(msh, facet_tags)
         self._boundary_conditions(facet_tags)
         self._forms(facet_tags)
@@ -247,6 +252,16 @@ class VansGas:
         self.eps_n.x.array[:] = 1.0
         self.beta = fem.Function(D0, name="beta")
         self.beta_us = fem.Function(D0v, name="beta_us")
+
+    def _inlet_measure(self, facet_tags):
+        """|inlet| (m, the inlet's length in the plane) and the form int_inlet eps ds."""
+        ds = ufl.Measure("ds", domain=self.mesh, subdomain_data=facet_tags)
+        self._inlet_length = self.mesh.comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ds(INLET))))
+        self._inlet_eps = fem.form(self.eps * ds(INLET))
+
+    def inlet_void_fraction(self):
+        """eps_in = int_inlet eps ds / |inlet|: the mean void fraction on the inlet (1 without particles)."""
+        return self.mesh.comm.allreduce(fem.assemble_scalar(self._inlet_eps)) / self._inlet_length
 
     def _constants(self):
         prm, msh = self.params, self.mesh
@@ -359,12 +374,17 @@ class VansGas:
         self.beta.x.array[:] = beta_cell
         self.beta_us.x.array[:] = np.asarray(beta_us_cell).reshape(-1)
 
-    def inlet_speed(self, t):
-        """U(t) = U min(1, t / ramp_time) (linear ramp)."""
+    def inlet_superficial_speed(self, t):
+        """U(t) = U min(1, t / ramp_time) (linear ramp): the superficial inlet velocity."""
         prm = self.params
         if prm.ramp_time <= 0.0:
             return prm.inlet_velocity
         return prm.inlet_velocity * min(1.0, t / prm.ramp_time)
+
+    def inlet_speed(self, t):
+        """U(t)/eps_in: the interstitial inlet speed that carries the superficial U(t) through
+        the void fraction on the inlet (int_inlet eps u.n ds = -U |inlet| exactly, u constant there)."""
+        return self.inlet_superficial_speed(t) / self.inlet_void_fraction()
 
     # ------------------------------------------------------------------ the step
     def cfl(self):

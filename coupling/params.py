@@ -45,8 +45,10 @@ class GasParams:
     """Gas of the volume-averaged Navier-Stokes solver (coupling.gas_vans).
 
     rho_g kg/m3, mu_g Pa s; model "A" (pressure in both phases, -eps grad p) or "B" (-grad p in
-    the gas only), Zhou et al., J. Fluid Mech. 661 (2010) 482; inlet_velocity m/s (interstitial,
-    normal to the inlet, into the domain) reached by a linear ramp over ramp_time s (0: at once);
+    the gas only), Zhou et al., J. Fluid Mech. 661 (2010) 482; inlet_velocity m/s (superficial:
+    the volume flux per inlet area through the open orifice, normal to the inlet, into the domain;
+    VansGas.inlet_speed divides it by the void fraction on the inlet, so that particles resting on
+    the inlet do not throttle the inflow) reached by a linear ramp over ramp_time s (0: at once);
     wall "no-slip" or "slip" (u.n = 0 by a penalty); depth m of the pseudo-2D bed (enters only
     the cell volumes of the void fraction); gravity m/s2 along -z; dt s the gas step, adapted to
     cfl_target between dt_min and dt_max when adaptive; degree 2 (P2-P1 Taylor-Hood) or 1 (P1-P1,

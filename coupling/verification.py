@@ -94,7 +94,7 @@ def packed_bed(diameter=2e-3, void_fraction=0.4, velocity=0.3, model="A"):
     """A fixed bed: one immobile sphere at the centroid of each of the 80 triangles of a
     20 mm x 50 mm column (4 x 10 x 2 cells), the depth chosen so that every cell's void fraction is
     ``void_fraction`` exactly (centre counts); air enters the whole floor at the superficial
-    ``velocity`` (interstitial velocity/eps), slip walls, Ergun drag, 60 gas steps of 1 ms.
+    ``velocity``, slip walls, Ergun drag, 60 gas steps of 1 ms.
     Returns (loop, column height)."""
     d, eps = diameter, void_fraction
     width, height, nx, nz = 0.02, 0.05, 4, 10
@@ -103,7 +103,7 @@ def packed_bed(diameter=2e-3, void_fraction=0.4, velocity=0.3, model="A"):
     depth = (math.pi / 6 * d ** 3) / ((1 - eps) * area)
     xy = msh.geometry.x[msh.geometry.dofmap.array.reshape(-1, 3)][:, :, :2].mean(axis=1)
     x = np.column_stack([xy[:, 0], np.full(xy.shape[0], 0.5 * depth), xy[:, 1]])
-    gas = GasParams(inlet_velocity=velocity / eps, depth=depth, wall="slip", dt=1e-3, model=model)
+    gas = GasParams(inlet_velocity=velocity, depth=depth, wall="slip", dt=1e-3, model=model)
     prm = CouplingParams(drag="drag-ergun", substeps=1, gas=gas,
                          void_fraction=VoidFractionParams(method="centres", clip_min=min(0.3, 0.5 * eps)),
                          forces=InterphaseFlags.for_model(model))

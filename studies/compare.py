@@ -364,7 +364,7 @@ def cost_figure(labels, rows):
     ok = [i for i in range(len(rows)) if np.isfinite(costs[i]) and np.isfinite(errors[i]) and costs[i] > 0]
     if not ok:
         return {}
-    front = [ok.index(i) for i in pareto_front([costs[i] for i in ok], [errors[i] for i in ok])]
+    front = pareto_front([costs[i] for i in ok], [errors[i] for i in ok])   # positions in ok
     fig = figures.cost_error([labels[i] for i in ok], [costs[i] for i in ok], [errors[i] for i in ok], front, label)
     return {"cost-error.png": (fig, "Cost against error: wall time per simulated second (run.json) against "
                                f"{label.rsplit(' [', 1)[0]}; filled symbols and the step line: the Pareto front.")}

@@ -208,7 +208,8 @@ SolidsWall = Union[WallJohnsonJackson, WallNoSlip, WallFreeSlip]
 
 @dataclass(frozen=True)
 class Inlet:
-    """Gas inlet: velocity (m/s, into the domain) reached by a linear ramp over ramp_time (s)."""
+    """Gas inlet: superficial velocity (m/s, into the domain: the volume flux per inlet area through the
+    open orifice, whatever the solids resting on it; tfm.solver) reached by a linear ramp over ramp_time (s)."""
     velocity: float = 26.68
     ramp_time: float = 0.0
 

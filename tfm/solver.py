@@ -26,8 +26,12 @@ field is not finite, or when 0 <= alpha_s <= alpha_max breaks by more than BOUND
 (x2 after GROW_AFTER accepted steps) up to params.time.dt. Below params.time.dt_min the solver
 raises TFMStepError and keeps the last accepted state: unconverged fields are never returned.
 
-Boundaries (meshes.tags): INLET gas u_g = (0, u_in(t)) (Inlet.velocity_at, a plug profile along +z),
-solids u_s = 0 and no solids inflow; OUTLET p = 0, natural (do-nothing) stress for both phases,
+Boundaries (meshes.tags): INLET gas u_g = (0, c u_in(t)) on the inlet's velocity dofs (Inlet.velocity_at,
+a plug profile along +z; the dofs it shares with a no-slip wall stay 0), with u_in the superficial
+velocity through the open orifice and c = u_in |inlet| / int_inlet (1 - alpha_s^n) u_in phi ds for the
+plug phi (1 on the inlet dofs, 0 on the wall corners): the gas volume flux int_inlet alpha_g u_g.n ds is
+then -u_in |inlet| (to the change of alpha_s within the step) however dense the solids resting on the
+inlet and however few cells span it; solids u_s = 0 and no solids inflow; OUTLET p = 0, natural (do-nothing) stress for both phases,
 solids leave by upwind outflow; WALL gas no-slip, solids no-slip (WallNoSlip) or u_s . n = 0 by a
 penalty with zero (WallFreeSlip) or Johnson-Jackson shear c_w u_slip (WallJohnsonJackson). The
 solids transport never crosses walls (tfm.solids_continuity), whatever the wall velocity.
@@ -231,6 +235,10 @@ class TFMSolver:
         self.bcs = self._dirichlet_conditions()
         ds = ufl.Measure("ds", domain=mesh, subdomain_data=facet_tags)
         self.ds = ds
+        self._inlet_length = mesh.comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ds(tags.INLET))))
+        alpha_sn = ufl.split(self.w_n)[3]
+        self._inlet_gas = fem.form((1.0 - alpha_sn) * ds(tags.INLET))
+        self._inlet_plug_flux = fem.form((1.0 - alpha_sn) * self._inlet_plug[1] * ds(tags.INLET))
         theta = self.theta if self.transported_theta or not IMPLICIT_THETA else self._algebraic_theta(implicit=True)
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures,
@@ -276,6 +284,10 @@ class TFMSolver:
         inlet_dofs = fem.locate_dofs_topological((self.W.sub(0), V), fdim, inlet)
         wall_dofs = fem.locate_dofs_topological((self.W.sub(0), V), fdim, wall)
         keep = np.ones(len(inlet_dofs[0]), bool) if self.gas_wall_slip else ~np.isin(inlet_dofs[0], wall_dofs[0])
+        self._inlet_plug = fem.Function(V)   # phi of the module docstring, along +z
+        self._inlet_plug.x.array[inlet_dofs[1][keep]] = 1.0
+        self._inlet_plug.x.array[0::2] = 0.0
+        self._inlet_plug.x.scatter_forward()
         bcs.insert(0, fem.dirichletbc(self._inlet_value, [inlet_dofs[0][keep], inlet_dofs[1][keep]], self.W.sub(0)))
         Q, _ = self.W.sub(2).collapse()
         zero_p = fem.Function(Q)
@@ -424,8 +436,17 @@ class TFMSolver:
         self._accepted_in_row = int(arrays.get("accepted_in_row", 0))
 
     # ---- stepping ---------------------------------------------------------------------------
+    def inlet_gas_fraction(self):
+        """alpha_g,in = int_inlet (1 - alpha_s^n) ds / |inlet| (1 for a domain without inlet)."""
+        if self._inlet_length <= 0.0:
+            return 1.0
+        return self.mesh.comm.allreduce(fem.assemble_scalar(self._inlet_gas)) / self._inlet_length
+
     def _set_inlet(self, t):
-        self._inlet_value.x.array[1::2] = self.params.inlet.velocity_at(t)
+        """u_g on the inlet: c u_in(t) phi, so that the gas volume flux is u_in |inlet| (module docstring)."""
+        plug_flux = self.mesh.comm.allreduce(fem.assemble_scalar(self._inlet_plug_flux))
+        scale = self._inlet_length / plug_flux if plug_flux > 0.0 else 1.0
+        self._inlet_value.x.array[:] = scale * self.params.inlet.velocity_at(t) * self._inlet_plug.x.array
 
     def _newton(self):
         """Solve F(w) = 0 from the old state; (converged, iterations, reason). A solve that failed

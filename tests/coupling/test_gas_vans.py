@@ -54,3 +54,28 @@ def test_iterative_solvers_agree_with_lu():
     (u_d, p_d), (u_i, p_i) = fields["direct"], fields["iterative"]
     assert np.abs(u_i - u_d).max() <= 1e-7 * np.abs(u_d).max()
     assert np.abs(p_i - p_d).max() <= 1e-7 * np.abs(p_d).max()
+
+
+def test_particles_on_the_inlet_do_not_throttle_the_inflow():
+    """The scene's inlet velocity is superficial (the gas comes through the open orifice): with a
+    packed layer (eps = 0.45) resting on the inlet, the volume flux through every horizontal
+    section is U times the inlet width W once the flow is steady (mass conservation by hand:
+    incompressible gas, eps fixed in time), so its mean over the column height H,
+    (1/H) int eps u_z dx, is U W; before this was imposed the inflow was eps_in U W, 45 % of it.
+    The interstitial speed on the inlet is U / 0.45."""
+    import ufl
+    from dolfinx import fem
+    from coupling.rectangle_mesh import tagged_rectangle
+    width, height, u_sup = 0.03, 0.06, 2.0
+    msh, ft = tagged_rectangle(width, height, 6, 12)
+    gas = VansGas(msh, ft, GasParams(inlet_velocity=u_sup, dt=2e-4, depth=0.01))
+    packed = gas.E.tabulate_dof_coordinates()[:, 1] < 0.02
+    gas.set_void_fraction(np.where(packed, 0.45, 1.0), first=True)
+    beta = np.where(gas.D0.tabulate_dof_coordinates()[:, 1] < 0.02, 2e4, 0.0)
+    gas.set_drag(beta, np.zeros((beta.size, 2)))
+    for _ in range(60):
+        gas.step()
+    assert abs(gas.inlet_void_fraction() - 0.45) < 1e-12
+    assert abs(gas.inlet_speed(gas.time) - u_sup / 0.45) < 1e-9
+    mean_flux = fem.assemble_scalar(fem.form(gas.eps * gas.u[1] * ufl.dx)) / height
+    assert abs(mean_flux - u_sup * width) < 1e-4 * u_sup * width

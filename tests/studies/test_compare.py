@@ -1,6 +1,7 @@
 """`spoutbed compare` on synthetic runs (tests/studies/synthetic_bed.py): every figure and table,
 errors that match hand computations, and refusals (status 2, one line, nothing written)."""
 import json
+import math
 
 import numpy as np
 import pytest
@@ -150,3 +151,17 @@ def test_refusals_exit_2_with_one_line_and_write_nothing(tmp_path, capsys, zhao)
     assert "unit of v_z" in _refused(capsys, ["compare", str(dirs[0]), "--data", str(csv), "--out", str(out)], out)
     assert "within the averaging grid" in _refused(
         capsys, ["compare", str(dirs[0]), "--at", "z=2.0", "--out", str(out)], out)
+
+
+def test_cost_figure_marks_the_front_when_a_run_has_no_error(monkeypatch):
+    """A run without an error (NaN: no fountain found) is left out of the cost figure, and the front
+    is marked among the others by position in what is plotted: runs b (cost 50, error 0.2) and
+    c (cost 80, error 0.1) are both on it (by hand), so the plotted front is [0, 1]."""
+    seen = {}
+    monkeypatch.setattr(compare.figures, "cost_error",
+                        lambda labels, costs, errors, front, label: seen.update(labels=labels, front=front))
+    rows = [{"wall_per_sim": 10.0, "fountain_height_error": math.nan},
+            {"wall_per_sim": 50.0, "fountain_height_error": -0.2},
+            {"wall_per_sim": 80.0, "fountain_height_error": 0.1}]
+    assert "cost-error.png" in compare.cost_figure(["a", "b", "c"], rows)
+    assert seen == {"labels": ["b", "c"], "front": [0, 1]}

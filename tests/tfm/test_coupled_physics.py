@@ -38,15 +38,15 @@ def _column_measures(solver, width):
 
 @pytest.mark.parametrize("element", ["P2-P1", "P1-P1"])
 def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop(element):
-    """Bed of 2.03 mm glass at alpha_s = 0.6, 0.06 m deep, air at 1.25 m/s interstitial at the inlet
-    (superficial 0.51 m/s, about half of U_mf = 1.02 m/s), 0.1 s. Walls slip for both phases (the
+    """Bed of 2.03 mm glass at alpha_s = 0.6, 0.06 m deep, air at the superficial 0.5 m/s through the
+    inlet (about half of U_mf = 1.02 m/s), 0.1 s. Walls slip for both phases (the
     column is one-dimensional). Reference, by hand from the computed state: Ergun's
     -dp/dz(alpha_g, U) of each cell with alpha_s > 0.3 times its area / width, at the superficial
     velocity U measured at the outlet, plus rho_g g H. Measured: dp/reference = 0.997; solids rms
     speed 2.7e-3 m/s (a slow relaxation of the frictional pressure; 0.2 % of the gas speed)."""
     width, height = 0.01, 0.1
     column = rectangle_bundle(width, height, 2, 20, inlet=True, outlet=True)
-    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=1.25, ramp_time=0.01),
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=0.5, ramp_time=0.01),
                        time=TimeStepping(dt=1e-3, t_end=1.0), initial_alpha_s=0.6, bed_height=0.06, element=element)
     solver = TFMSolver(column.mesh, column.facet_tags, params, gas_wall_slip=True)
     solver.patch_bed()
@@ -59,14 +59,14 @@ def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop(element
     reference = ergun + gas.rho_g * g * height
     print(f"\n{element} packed bed: dp {dp:.2f} Pa, Ergun + gas column {reference:.2f} Pa (ratio {dp / reference:.4f}), "
           f"U {U:.4f} m/s, solids rms speed {u_rms:.2e} m/s, alpha_s max {a.max():.4f}")
-    assert U == pytest.approx(0.4 * 1.25, rel=0.05)  # (1 - alpha_s at the inlet) u_in
+    assert U == pytest.approx(0.5, rel=1e-3)  # the superficial inlet velocity, whatever alpha_s on the inlet
     assert dp == pytest.approx(reference, rel=0.05)
     assert u_rms < 0.01
 
 
 def test_drag_supported_bed_carries_its_weight():
     """Bed above minimum fluidisation, started at its equilibrium: alpha_s = 0.45 below 0.05 m, gas
-    at u_in = 3.243 m/s (superficial 1.78 m/s = 1.75 U_mf of the 0.6 bed), where Ergun's -dp/dz
+    at the superficial u_in = 1.7837 m/s (1.75 U_mf of the 0.6 bed; 3.243 m/s interstitial), where Ergun's -dp/dz
     equals alpha_s (rho_s - rho_g) g (solved by hand with coupling.drag.ergun_pressure_gradient;
     Gidaspow's blend is 99.5 % Ergun there). Reference: the weight of the computed solids per unit
     area, sum alpha_K |K| (rho_s - rho_g) g / width, plus rho_g g H. Compared over t = 0.01-0.04 s
@@ -75,7 +75,7 @@ def test_drag_supported_bed_carries_its_weight():
     time-average 418 Pa vs 527 Pa; a long average is not affordable here)."""
     width, height = 0.01, 0.15
     column = rectangle_bundle(width, height, 2, 30, inlet=True, outlet=True)
-    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=3.243),
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallFreeSlip(), inlet=Inlet(velocity=1.7837),
                        time=TimeStepping(dt=1e-3, t_end=1.0), initial_alpha_s=0.45, bed_height=0.05)
     solver = TFMSolver(column.mesh, column.facet_tags, params, gas_wall_slip=True)
     solver.patch_bed()

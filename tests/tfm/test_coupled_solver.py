@@ -83,3 +83,32 @@ def test_run_series_averages_and_restart(tmp_path):
     load_checkpoint(again, ckpt)
     assert again.t == pytest.approx(0.003)
     np.testing.assert_array_equal(again.w_n.x.array, result.solver.w_n.x.array)
+
+
+def test_solids_on_the_inlet_do_not_throttle_the_inflow():
+    """The inlet velocity is superficial (the gas comes through the open orifice): from a bed patched
+    at alpha_s = 0.5 over the whole inlet floor, after a step of 1e-4 s the gas volume flux through
+    the inlet, int_inlet alpha_g u_g.n ds, is -U W (hand value: the inflow the inlet prescribes) to
+    the change of alpha_s on the inlet within the step (here below 1e-3); imposing U on the
+    interstitial u_g gave (1 - 0.5) U W, less the wall corners' share. The imposed interstitial speed is
+    U / 0.5 times W over the integral of the plug profile (P2 on 4 cells: zero at the two wall corners,
+    whose quadratic basis functions carry h/6 each: W / (W - h/3) by hand)."""
+    import ufl
+    from dolfinx import fem
+    from meshes import tags
+    width, u_sup = 0.02, 0.5
+    col = rectangle_bundle(width, 0.06, 4, 12, inlet=True, outlet=True)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallNoSlip(), inlet=Inlet(velocity=u_sup),
+                       time=TimeStepping(dt=1e-4, t_end=1.0, dt_min=1e-7), initial_alpha_s=0.5, bed_height=0.03)
+    solver = TFMSolver(col.mesh, col.facet_tags, params)
+    solver.patch_bed()
+    assert abs(solver.inlet_gas_fraction() - 0.5) < 1e-12
+    solver.step()
+    u_g, _, _, alpha_s = ufl.split(solver.w)
+    ds = ufl.Measure("ds", domain=col.mesh, subdomain_data=col.facet_tags)
+    flux = fem.assemble_scalar(fem.form((1 - alpha_s) * ufl.dot(u_g, ufl.FacetNormal(col.mesh)) * ds(tags.INLET)))
+    print(f"\ninlet gas volume flux {flux:.6e} m2/s, prescribed {-u_sup * width:.6e}")
+    assert abs(flux + u_sup * width) < 1e-3 * u_sup * width
+    h = width / 4
+    peak = solver._inlet_value.x.array[1::2].max()
+    assert abs(peak - u_sup / 0.5 * width / (width - h / 3)) < 1e-9 * peak
