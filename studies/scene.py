@@ -86,7 +86,8 @@ class Walls:
 
 @dataclass(frozen=True)
 class Operating:
-    inlet_velocity: float = key(REQUIRED, unit="m/s", doc="gas velocity through the inlet orifice",
+    inlet_velocity: float = key(REQUIRED, unit="m/s", doc="gas velocity through the open inlet orifice (superficial: the volume "
+                                "flux per inlet area, whatever the particles resting on the inlet)",
                                 rule=r.positive())
     ramp_time: float = key(0.0, unit="s", doc="linear ramp of the inlet velocity from 0", rule=r.non_negative())
     outlet_pressure: float = key(0.0, unit="Pa", doc="gauge pressure at the outlet")

@@ -239,6 +239,10 @@ class TFMSolver:
         alpha_sn = ufl.split(self.w_n)[3]
         self._inlet_gas = fem.form((1.0 - alpha_sn) * ds(tags.INLET))
         self._inlet_plug_flux = fem.form((1.0 - alpha_sn) * self._inlet_plug[1] * ds(tags.INLET))
+        plug = mesh.comm.allreduce(fem.assemble_scalar(fem.form(self._inlet_plug[1] * ds(tags.INLET))))
+        if self._inlet_length > 0.0 and plug <= 0.0:
+            raise ValueError("TFM: every gas velocity dof of the inlet lies on a no-slip wall (a P1 inlet one "
+                             "cell wide), so no gas could enter: use at least two cells across the inlet or P2-P1")
         theta = self.theta if self.transported_theta or not IMPLICIT_THETA else self._algebraic_theta(implicit=True)
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures,

@@ -9,6 +9,8 @@ What is checked here, and against what:
   accepted state, when Newton cannot converge even at dt_min;
 - run_tfm returns its time series and averages, and a checkpoint restart reproduces the state.
 """
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -112,3 +114,14 @@ def test_solids_on_the_inlet_do_not_throttle_the_inflow():
     h = width / 4
     peak = solver._inlet_value.x.array[1::2].max()
     assert abs(peak - u_sup / 0.5 * width / (width - h / 3)) < 1e-9 * peak
+
+
+def test_a_p1_inlet_one_cell_wide_is_refused():
+    """P1-P1 on an inlet of one cell: both of its velocity dofs are shared with the no-slip floor, so
+    no gas could enter; the solver says so instead of running a bed without a jet."""
+    col = rectangle_bundle(0.02, 0.04, 5, 10, inlet=True, outlet=True, inlet_width=0.004)
+    params = TFMParams(closures=ALGEBRAIC, solids_wall=WallNoSlip(), inlet=Inlet(velocity=1.0), element="P1-P1",
+                       time=TimeStepping(dt=1e-4, t_end=1.0), initial_alpha_s=0.5, bed_height=0.02)
+    with pytest.raises(ValueError, match="no gas could enter"):
+        TFMSolver(col.mesh, col.facet_tags, params)
+    TFMSolver(col.mesh, col.facet_tags, dataclasses.replace(params, element="P2-P1"))  # a midside dof: accepted
