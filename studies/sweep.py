@@ -10,6 +10,12 @@ So an interrupted or partly failed sweep, given the same command, runs only what
 finished result whose stored scene differs from the one the sweep would run (another --set, an
 edited scene file) is refused, naming the first differing key, rather than silently kept.
 
+One settled bed for the CFD-DEM runs: when no run varies a key that shapes the settled DEM bed
+(``BED_KEYS``: geometry, particles, effects, the DEM step), the bed is settled once into DIR/settle
+(``spoutbed settle``, with ``--resume`` when its checkpoint is there) and every CFD-DEM run starts
+from it (``--settled``), instead of each settling the same bed again; a sweep over such keys lets
+each run settle its own. Should the shared settle fail, each run settles its own.
+
 Outputs in DIR, rewritten after every run (so they describe an interrupted sweep too):
 - ``sweep.csv``: the index, one row per run: name, model, the varied keys, status (finished, failed,
   not run), exit code, wall time [s], wall time per simulated second [s/s], cells, particles, folder, log.
@@ -44,7 +50,9 @@ from .scene import SECTIONS, load_scene
 from .scene_text import resolved_toml
 from .schema import describe
 
-INDEX, COMBINED, LOGS = "sweep.csv", "sweep.nc", "logs"
+INDEX, COMBINED, LOGS, SETTLE = "sweep.csv", "sweep.nc", "logs", "settle"
+# scene keys (or key prefixes) on which the settled DEM bed depends (studies.dem_bed)
+BED_KEYS = ("geometry.", "particles.", "effects.", "numerics.dt_dem")
 
 
 @dataclass(frozen=True)
@@ -55,12 +63,15 @@ class Job:
     out: pathlib.Path
     scene_toml: str = ""     # the resolved scene the run will carry (to recognise its finished result)
 
-    def argv(self, scene, overrides):
-        """Arguments of `spoutbed run` for this job (after the program name)."""
+    def argv(self, scene, overrides, settled=None):
+        """Arguments of `spoutbed run` for this job (after the program name); ``settled``: the
+        settled bed a CFD-DEM run starts from."""
         args = ["run", str(scene), "--model", self.model]
         for item in [*overrides, *(f"{k}={v}" for k, v in self.settings)]:
             args += ["--set", item]
         args += ["--out", str(self.out)]
+        if self.model == "dem" and settled is not None:
+            args += ["--settled", str(settled)]
         if self.out.is_dir() and any(self.out.glob("checkpoint*")):
             args.append("--resume")
         return args
@@ -155,9 +166,39 @@ def _read_cost(job):
         return {}
 
 
-def _execute(job, scene, overrides, runner, log_dir):
+def shapes_bed(key):
+    """Whether scene key 'section.key' shapes the settled DEM bed (BED_KEYS)."""
+    return any(key == k or (k.endswith(".") and key.startswith(k)) for k in BED_KEYS)
+
+
+def shared_bed(todo, scene, overrides, out, runner, log):
+    """Path of the bed every CFD-DEM run in ``todo`` starts from, settled once into out/settle
+    (module docstring); None when there is no such run, when a run varies a key of BED_KEYS, or
+    when the settle failed (then each run settles its own)."""
+    dem = [j for j in todo if j.model == "dem"]
+    if not dem or any(shapes_bed(k) for j in dem for k, _ in j.settings):
+        return None
+    folder = pathlib.Path(out) / SETTLE
+    bed = folder / "settled.npz"
+    if bed.exists():
+        log(f"{SETTLE}: the shared bed {bed} is there, kept")
+        return bed
+    job = Job(SETTLE, "dem", (), folder)
+    argv = ["settle", str(scene), *[a for o in overrides for a in ("--set", o)], "--out", str(folder)]
+    if (folder / "checkpoint.npz").exists():
+        argv.append("--resume")
     t0 = time.perf_counter()
-    code = runner(job, job.argv(scene, overrides), log_dir / f"{job.name}.log")
+    code = runner(job, argv, pathlib.Path(out) / LOGS / f"{SETTLE}.log")
+    if code != 0 or not bed.exists():
+        log(f"{SETTLE}: failed (exit {code}), see {LOGS}/{SETTLE}.log; each CFD-DEM run settles its own bed")
+        return None
+    log(f"{SETTLE}: one bed for the {len(dem)} CFD-DEM runs, settled in {time.perf_counter() - t0:.1f} s")
+    return bed
+
+
+def _execute(job, scene, overrides, runner, log_dir, settled=None):
+    t0 = time.perf_counter()
+    code = runner(job, job.argv(scene, overrides, settled), log_dir / f"{job.name}.log")
     finished = runs.is_finished(job.out)
     status = "finished" if finished and code == 0 else "failed"
     return Outcome(job, status, code, _read_cost(job) if finished else {}), time.perf_counter() - t0
@@ -183,8 +224,9 @@ def run_sweep(jobs, scene, overrides, out, n_jobs=1, runner=None, log=None):
         else:
             todo.append(job)
     write_index(out, jobs, outcomes)
+    settled = shared_bed(todo, scene, overrides, out, runner, log)
     with ThreadPoolExecutor(max_workers=max(1, n_jobs)) as pool:
-        futures = {pool.submit(_execute, job, scene, overrides, runner, out / LOGS): job for job in todo}
+        futures = {pool.submit(_execute, job, scene, overrides, runner, out / LOGS, settled): job for job in todo}
         try:
             for fut in as_completed(futures):
                 outcome, wall = fut.result()

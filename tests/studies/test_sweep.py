@@ -36,6 +36,11 @@ class FakeRunner:
         self.interrupt_at, self.fail, self.calls = interrupt_at, set(fail), []
 
     def __call__(self, job, argv, log_path):
+        if argv[0] == "settle":   # the sweep's shared bed: a placeholder file, not counted in calls
+            self.settles = getattr(self, "settles", []) + [argv]
+            job.out.mkdir(parents=True, exist_ok=True)
+            (job.out / "settled.npz").write_bytes(b"bed")
+            return 0
         self.calls.append((job.name, argv))
         if self.interrupt_at is not None and len(self.calls) >= self.interrupt_at:
             raise KeyboardInterrupt
@@ -146,3 +151,29 @@ def test_bad_values_are_refused_before_anything_runs(tmp_path, capsys):
     assert not out.exists()
     with pytest.raises(SceneError, match="twice"):
         sweep.parse_vary(["numerics.mesh_ratio=2", "numerics.mesh_ratio=3"])
+
+
+def test_the_dem_runs_of_a_mesh_sweep_share_one_settled_bed(tmp_path):
+    """A sweep over the gas mesh settles the DEM bed once (with the sweep's --set) and hands it to
+    every CFD-DEM run, TFM runs untouched; a second call keeps that bed. A sweep over a key that
+    shapes the bed (particles.diameter) lets each run settle its own."""
+    runner = FakeRunner()
+    sweep.run_sweep(_jobs(tmp_path), SCENE, ["numerics.end_time=1.5"], tmp_path, runner=runner, log=lambda m: None)
+    bed = tmp_path / "settle" / "settled.npz"
+    assert runner.settles == [["settle", SCENE, "--set", "numerics.end_time=1.5", "--out", str(tmp_path / "settle")]]
+    dem = [argv for name, argv in runner.calls if name.startswith("dem-")]
+    tfm = [argv for name, argv in runner.calls if name.startswith("tfm-")]
+    assert len(dem) == 4 and all(argv[-2:] == ["--settled", str(bed)] for argv in dem)
+    assert len(tfm) == 4 and not any("--settled" in argv for argv in tfm)
+    again = FakeRunner()
+    out2 = tmp_path / "again"
+    (out2 / "settle").mkdir(parents=True)
+    (out2 / "settle" / "settled.npz").write_bytes(b"bed")
+    sweep.run_sweep(sweep.plan(SCENE, [], sweep.parse_vary(VARY), ["dem"], out2), SCENE, [], out2, runner=again,
+                    log=lambda m: None)
+    assert not hasattr(again, "settles") and all("--settled" in argv for _, argv in again.calls)
+    own = FakeRunner()
+    out3 = tmp_path / "own"
+    sweep.run_sweep(sweep.plan(SCENE, [], sweep.parse_vary(["particles.diameter=2e-3,2.5e-3"]), ["dem"], out3),
+                    SCENE, [], out3, runner=own, log=lambda m: None)
+    assert not hasattr(own, "settles") and not any("--settled" in argv for _, argv in own.calls)
