@@ -52,7 +52,8 @@ from .schema import describe
 
 INDEX, COMBINED, LOGS, SETTLE = "sweep.csv", "sweep.nc", "logs", "settle"
 # scene keys (or key prefixes) on which the settled DEM bed depends (studies.dem_bed)
-BED_KEYS = ("geometry.", "particles.", "effects.", "numerics.dt_dem")
+BED_KEYS = ("geometry.", "particles.", "walls.", "effects.", "numerics.dt_dem")
+BED_SCENE = "bed-scene.json"   # in DIR/settle: the bed keys of the scene the shared bed was settled for
 
 
 @dataclass(frozen=True)
@@ -175,12 +176,14 @@ def shared_bed(todo, scene, overrides, out, runner, log):
     """Path of the bed every CFD-DEM run in ``todo`` starts from, settled once into out/settle
     (module docstring); None when there is no such run, when a run varies a key of BED_KEYS, or
     when the settle failed (then each run settles its own)."""
-    dem = [j for j in todo if j.model == "dem"]
+    dem = [j for j in todo if j.model == "dem" and not any(j.out.glob("checkpoint*"))]   # resumed runs need none
     if not dem or any(shapes_bed(k) for j in dem for k, _ in j.settings):
         return None
     folder = pathlib.Path(out) / SETTLE
     bed = folder / "settled.npz"
+    wanted = {k: v for k, v in _flat(tomllib.loads(dem[0].scene_toml)).items() if shapes_bed(k)} if dem[0].scene_toml else {}
     if bed.exists():
+        _check_bed(folder, wanted)
         log(f"{SETTLE}: the shared bed {bed} is there, kept")
         return bed
     job = Job(SETTLE, "dem", (), folder)
@@ -192,8 +195,23 @@ def shared_bed(todo, scene, overrides, out, runner, log):
     if code != 0 or not bed.exists():
         log(f"{SETTLE}: failed (exit {code}), see {LOGS}/{SETTLE}.log; each CFD-DEM run settles its own bed")
         return None
+    atomic.write_text(folder / BED_SCENE, json.dumps(wanted, indent=1, sort_keys=True, default=str))
     log(f"{SETTLE}: one bed for the {len(dem)} CFD-DEM runs, settled in {time.perf_counter() - t0:.1f} s")
     return bed
+
+
+def _check_bed(folder, wanted):
+    """The shared bed in ``folder`` must have been settled for the bed keys the sweep asks for."""
+    try:
+        stored = json.loads((folder / BED_SCENE).read_text())
+    except (OSError, ValueError):
+        raise SceneError(str(folder), f"holds a settled bed without its {BED_SCENE}; remove the folder to "
+                         "settle again") from None
+    wanted = json.loads(json.dumps(wanted, default=str))   # the stored form
+    for key in sorted(set(stored) | set(wanted)):
+        if stored.get(key) != wanted.get(key):
+            raise SceneError(str(folder), f"holds a bed settled for another scene ({key} is {stored.get(key)!r}, "
+                             f"the sweep asks for {wanted.get(key)!r}); give a new --out or remove the folder")
 
 
 def _execute(job, scene, overrides, runner, log_dir, settled=None):
@@ -223,8 +241,8 @@ def run_sweep(jobs, scene, overrides, out, n_jobs=1, runner=None, log=None):
             log(f"[{k}/{len(jobs)}] {job.name}: finished before, skipped")
         else:
             todo.append(job)
+    settled = shared_bed(todo, scene, overrides, out, runner, log)   # refuses a bed of another scene first
     write_index(out, jobs, outcomes)
-    settled = shared_bed(todo, scene, overrides, out, runner, log)
     with ThreadPoolExecutor(max_workers=max(1, n_jobs)) as pool:
         futures = {pool.submit(_execute, job, scene, overrides, runner, out / LOGS, settled): job for job in todo}
         try:

@@ -166,12 +166,17 @@ def test_the_dem_runs_of_a_mesh_sweep_share_one_settled_bed(tmp_path):
     assert len(dem) == 4 and all(argv[-2:] == ["--settled", str(bed)] for argv in dem)
     assert len(tfm) == 4 and not any("--settled" in argv for argv in tfm)
     again = FakeRunner()
-    out2 = tmp_path / "again"
-    (out2 / "settle").mkdir(parents=True)
-    (out2 / "settle" / "settled.npz").write_bytes(b"bed")
-    sweep.run_sweep(sweep.plan(SCENE, [], sweep.parse_vary(VARY), ["dem"], out2), SCENE, [], out2, runner=again,
-                    log=lambda m: None)
+    for run in tmp_path.glob("dem-*"):
+        (run / "result.nc").unlink()
+    sweep.run_sweep(_jobs(tmp_path), SCENE, ["numerics.end_time=1.5"], tmp_path, runner=again, log=lambda m: None)
     assert not hasattr(again, "settles") and all("--settled" in argv for _, argv in again.calls)
+    # the same folder asked for a bed of other particles: refused, nothing run
+    other = FakeRunner()
+    index = (tmp_path / "sweep.csv").read_text()
+    with pytest.raises(SceneError, match="particles.count"):
+        sweep.run_sweep(sweep.plan(SCENE, ["particles.count=9000"], sweep.parse_vary(VARY), ["dem"], tmp_path / "x"),
+                        SCENE, ["particles.count=9000"], tmp_path, runner=other, log=lambda m: None)
+    assert other.calls == [] and (tmp_path / "sweep.csv").read_text() == index
     own = FakeRunner()
     out3 = tmp_path / "own"
     sweep.run_sweep(sweep.plan(SCENE, [], sweep.parse_vary(["particles.diameter=2e-3,2.5e-3"]), ["dem"], out3),
