@@ -14,7 +14,9 @@ One settled bed for the CFD-DEM runs: when no run varies a key that shapes the s
 (``BED_KEYS``: geometry, particles, effects, the DEM step), the bed is settled once into DIR/settle
 (``spoutbed settle``, with ``--resume`` when its checkpoint is there) and every CFD-DEM run starts
 from it (``--settled``), instead of each settling the same bed again; a sweep over such keys lets
-each run settle its own. Should the shared settle fail, each run settles its own.
+each run settle its own. Should the shared settle fail, each run settles its own. DIR/settle/bed-scene.json
+keeps the bed keys it was settled for: a later sweep into DIR that asks for other ones is refused
+(naming the first differing key) before anything runs or is written.
 
 Outputs in DIR, rewritten after every run (so they describe an interrupted sweep too):
 - ``sweep.csv``: the index, one row per run: name, model, the varied keys, status (finished, failed,
