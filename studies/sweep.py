@@ -11,7 +11,7 @@ finished result whose stored scene differs from the one the sweep would run (ano
 edited scene file) is refused, naming the first differing key, rather than silently kept.
 
 One settled bed for the CFD-DEM runs: when no run varies a key that shapes the settled DEM bed
-(``BED_KEYS``: geometry, particles, effects, the DEM step), the bed is settled once into DIR/settle
+(``BED_KEYS``: geometry, particles, walls, effects, the DEM step), the bed is settled once into DIR/settle
 (``spoutbed settle``, with ``--resume`` when its checkpoint is there) and every CFD-DEM run starts
 from it (``--settled``), instead of each settling the same bed again; a sweep over such keys lets
 each run settle its own. Should the shared settle fail, each run settles its own. DIR/settle/bed-scene.json
