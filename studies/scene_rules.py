@@ -47,6 +47,9 @@ def _check_numerics(scene, models):
     if scene.average_end > n.end_time:
         raise SceneError("numerics.average_end", f"must not exceed numerics.end_time ({n.end_time} s)",
                          scene.average_end)
+    if "tfm" in models and n.tfm_element == "P1-P1" and n.inlet_cells < 2:
+        raise SceneError("numerics.inlet_cells", "must be >= 2 for the TFM with numerics.tfm_element = 'P1-P1' (an "
+                         "inlet one cell wide has both its P1 gas velocity dofs on the no-slip floor)", n.inlet_cells)
     if "dem" in models and n.dt_dem > n.dt_gas:
         raise SceneError("numerics.dt_dem", f"must not exceed numerics.dt_gas ({n.dt_gas} s)", n.dt_dem)
     if "dem" in models:

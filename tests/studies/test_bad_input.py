@@ -40,6 +40,7 @@ CASES = [
     ("zhao2008-slot", ["numerics.average_start=3"], "numerics.average_start", "before the end"),
     ("zhao2008-slot", ["numerics.dt_dem=1e-3"], "numerics.dt_dem", "must not exceed numerics.dt_gas"),
     ("zhao2008-slot", ["numerics.dt_dem=1e-4"], "numerics.dt_dem", "of the DEM contact duration"),
+    ("zhao2008-slot", ["numerics.inlet_cells=1"], "numerics.inlet_cells", "must be >= 2 for the TFM"),
     ("yue2020-rect", ["numerics.dt_dem=1e-4"], "numerics.dt_dem", "of the DEM Rayleigh time"),
     ("zhao2008-slot", ["geometry.width"], "--set", "section.key=value"),
     ("no-such-scene", [], "SCENE", "no such file"),
