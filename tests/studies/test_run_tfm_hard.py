@@ -1,5 +1,6 @@
 """Hard cases of the TFM from the scenes (validation runs, `make validate`): seed 001's packed start
-at alpha_s = 0.65 under the full jet, and zhao2008-slot on cells of two particle diameters. Each
+at alpha_s = 0.65 under the full jet, the 85 m/s jet of vila-pseudo2d through its 2 mm orifice, and
+zhao2008-slot on cells of two particle diameters. Each
 must run 0.5 s without NaN or a failed step, keep 0 <= alpha_s <= alpha_max (to the solver's
 BOUND_TOL) and Theta >= 0 at every step, and conserve the solids: the volume in the bed plus what
 left through the outlet equals the patched volume (tfm.run's bookkeeping; the implicit upwind
@@ -18,11 +19,11 @@ pytestmark = pytest.mark.validate
 PACKING_LIMIT = 0.65   # particles.packing_limit of zhao2008-slot
 
 
-def _check(out):
+def _check(out, packing_limit=PACKING_LIMIT):
     rec = json.loads((out / "run.json").read_text())
     assert rec["simulated_s"] == pytest.approx(0.5)
     lo, hi = rec["alpha_s_range"]
-    assert -BOUND_TOL <= lo <= hi <= PACKING_LIMIT + BOUND_TOL
+    assert -BOUND_TOL <= lo <= hi <= packing_limit + BOUND_TOL
     assert rec["theta_min_m2_per_s2"] >= 0.0
     assert rec["solids_volume_m2_per_m"]["relative_imbalance"] < 1e-8
     ds = read_result(out / "result.nc")
@@ -46,3 +47,18 @@ def test_cells_of_two_particle_diameters(tmp_path):
                  "--set", "numerics.dt_gas=5e-4", "--set", "numerics.tfm_initial_fraction=0.59",
                  "--set", "particles.bed_height=0.1094"]) == 0
     _check(out)
+
+
+def test_vila_85_m_per_s_jet_half_a_second(tmp_path):
+    """vila-pseudo2d's 85 m/s jet through the 2 mm orifice (one cell, P2-P1), the bed patched at
+    0.59 (the settled DEM bed's packing), on cells of 4 d_p away from the orifice (the TFM has no
+    particle-size floor on its cells; 2,820 cells) with steps of 1e-4 s, cut when Newton needs it.
+    Besides the checks of every hard case, the jet must be carried into the bed: the averaged gas
+    speed near the orifice is of the inlet's order (as the CFD-DEM hard case asks)."""
+    out = tmp_path / "vila"
+    assert main(["run", "vila-pseudo2d", "--model", "tfm", "--out", str(out), "--set", "numerics.mesh_ratio=4",
+                 "--set", "numerics.dt_gas=1e-4", "--set", "numerics.tfm_initial_fraction=0.59",
+                 "--set", "numerics.end_time=0.5", "--set", "numerics.average_start=0.25",
+                 "--set", "outputs.snapshot_interval=0.1"]) == 0
+    rec, ds = _check(out, packing_limit=0.65)
+    assert np.nanmax(ds["gas_velocity_z"].values) > 20.0
