@@ -17,7 +17,7 @@ from studies.results import VARIABLES, read_result
 from tfm.solver import BOUND_TOL
 
 ALGEBRAIC = ["--set", "effects.granular-temperature-pde=off", "--set", "effects.granular-temperature-algebraic=on"]
-TINY = ["--set", "numerics.mesh_ratio=25", "--set", "numerics.inlet_cells=1", "--set", "numerics.dt_gas=5e-4",
+TINY = ["--set", "numerics.mesh_ratio=25", "--set", "numerics.inlet_cells=2", "--set", "numerics.dt_gas=5e-4",
         "--set", "numerics.average_start=0", "--set", "operating.ramp_time=0.1",
         "--set", "numerics.tfm_initial_fraction=0.55", "--set", "outputs.snapshot_interval=0.001",
         "--set", "outputs.checkpoint_interval=0.001"]
