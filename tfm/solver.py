@@ -237,7 +237,6 @@ class TFMSolver:
         self.ds = ds
         self._inlet_length = mesh.comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ds(tags.INLET))))
         alpha_sn = ufl.split(self.w_n)[3]
-        self._inlet_gas = fem.form((1.0 - alpha_sn) * ds(tags.INLET))
         self._inlet_plug_flux = fem.form((1.0 - alpha_sn) * self._inlet_plug[1] * ds(tags.INLET))
         plug = mesh.comm.allreduce(fem.assemble_scalar(fem.form(self._inlet_plug[1] * ds(tags.INLET))))
         if self._inlet_length > 0.0 and plug <= 0.0:
@@ -440,12 +439,6 @@ class TFMSolver:
         self._accepted_in_row = int(arrays.get("accepted_in_row", 0))
 
     # ---- stepping ---------------------------------------------------------------------------
-    def inlet_gas_fraction(self):
-        """alpha_g,in = int_inlet (1 - alpha_s^n) ds / |inlet| (1 for a domain without inlet)."""
-        if self._inlet_length <= 0.0:
-            return 1.0
-        return self.mesh.comm.allreduce(fem.assemble_scalar(self._inlet_gas)) / self._inlet_length
-
     def _set_inlet(self, t):
         """u_g on the inlet: c u_in(t) phi, so that the gas volume flux is u_in |inlet| (module docstring)."""
         plug_flux = self.mesh.comm.allreduce(fem.assemble_scalar(self._inlet_plug_flux))

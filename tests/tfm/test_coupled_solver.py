@@ -104,10 +104,11 @@ def test_solids_on_the_inlet_do_not_throttle_the_inflow():
                        time=TimeStepping(dt=1e-4, t_end=1.0, dt_min=1e-7), initial_alpha_s=0.5, bed_height=0.03)
     solver = TFMSolver(col.mesh, col.facet_tags, params)
     solver.patch_bed()
-    assert abs(solver.inlet_gas_fraction() - 0.5) < 1e-12
+    ds = ufl.Measure("ds", domain=col.mesh, subdomain_data=col.facet_tags)
+    gas_on_inlet = fem.assemble_scalar(fem.form((1 - ufl.split(solver.w_n)[3]) * ds(tags.INLET))) / width
+    assert abs(gas_on_inlet - 0.5) < 1e-12
     solver.step()
     u_g, _, _, alpha_s = ufl.split(solver.w)
-    ds = ufl.Measure("ds", domain=col.mesh, subdomain_data=col.facet_tags)
     flux = fem.assemble_scalar(fem.form((1 - alpha_s) * ufl.dot(u_g, ufl.FacetNormal(col.mesh)) * ds(tags.INLET)))
     print(f"\ninlet gas volume flux {flux:.6e} m2/s, prescribed {-u_sup * width:.6e}")
     assert abs(flux + u_sup * width) < 1e-3 * u_sup * width
