@@ -2,25 +2,20 @@
 vila-pseudo2d through an orifice one particle diameter wide, and zhao2008-slot on cells of two
 particle diameters with the smoothed void fraction. Each must run to its end without NaN, keep
 the void fraction the gas sees within [clip_min, 1] and account for every particle."""
-import json
-
 import numpy as np
 import pytest
 
+from finished_run import finished_run
 from studies.cli import main
-from studies.results import read_result
 
 pytestmark = pytest.mark.validate
 
 
 def _check(out, n_particles):
-    rec = json.loads((out / "run.json").read_text())
+    rec, ds = finished_run(out)
     lo, hi = rec["void_fraction_range"]
     assert rec["void_fraction_clip"] <= lo <= hi <= 1.0
     assert rec["particles_in_bed"] + rec["particles_removed"] == n_particles
-    ds = read_result(out / "result.nc")
-    for name in ("pressure_drop", "particle_kinetic_energy"):
-        assert np.all(np.isfinite(ds[name].values)), name
     return rec, ds
 
 

@@ -5,13 +5,11 @@ must run 0.5 s without NaN or a failed step, keep 0 <= alpha_s <= alpha_max (to 
 BOUND_TOL) and Theta >= 0 at every step, and conserve the solids: the volume in the bed plus what
 left through the outlet equals the patched volume (tfm.run's bookkeeping; the implicit upwind
 transport is conservative to round-off and the Newton tolerance)."""
-import json
-
 import numpy as np
 import pytest
 
+from finished_run import finished_run
 from studies.cli import main
-from studies.results import read_result
 from tfm.solver import BOUND_TOL
 
 pytestmark = pytest.mark.validate
@@ -20,15 +18,12 @@ PACKING_LIMIT = 0.65   # particles.packing_limit of zhao2008-slot
 
 
 def _check(out, packing_limit=PACKING_LIMIT):
-    rec = json.loads((out / "run.json").read_text())
+    rec, ds = finished_run(out, ("pressure_drop", "bed_height", "particle_kinetic_energy"))
     assert rec["simulated_s"] == pytest.approx(0.5)
     lo, hi = rec["alpha_s_range"]
     assert -BOUND_TOL <= lo <= hi <= packing_limit + BOUND_TOL
     assert rec["theta_min_m2_per_s2"] >= 0.0
     assert rec["solids_volume_m2_per_m"]["relative_imbalance"] < 1e-8
-    ds = read_result(out / "result.nc")
-    for name in ("pressure_drop", "bed_height", "particle_kinetic_energy"):
-        assert np.all(np.isfinite(ds[name].values)), name
     return rec, ds
 
 
