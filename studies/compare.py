@@ -11,7 +11,7 @@ Runs of one bed (TFM and CFD-DEM, any meshes) against each other and against mea
 | radial-speed.png | \\|v\\| across the bed at measured heights (speeds measured, yue2020) | Yue et al. 2020 |
 | mesh.png | alpha_s and v_z on the axis for each mesh ratio, per model (when meshes differ) | seed 001 Fig. 6 |
 | granular-temperature.png | Theta on the axis (runs that carry it) | seed 001 Fig. 13 |
-| cost-error.png | error against wall time per simulated second, Pareto front marked | issue 6 |
+| cost-error.png | each error against wall time per simulated second, one panel each, Pareto fronts | - |
 | table.csv, table.md | model, mesh ratio, cells, particles, wall time per simulated second, | seed 001 |
 | | errors, fountain height, maximum velocity | section 4 |
 | gci.csv, gci.md | observed order, Richardson extrapolation, GCI of fountain height and | Celik et al. |
@@ -137,16 +137,16 @@ def summary(run, data) -> dict:
     return row
 
 
-def primary_error(rows):
-    """(key, axis label) of the error the cost figure plots: the mean NRMSE over the measured profiles,
-    else the magnitude of the fountain-height error, else None."""
-    if any(np.isfinite(r.get("nrmse_mean", math.nan)) for r in rows):
-        return "nrmse_mean", "mean NRMSE of the measured profiles [-]"
-    if any("fountain_height_error" in r for r in rows):
-        for r in rows:
-            r["fountain_height_abs_error"] = abs(r.get("fountain_height_error", math.nan))
-        return "fountain_height_abs_error", "|fountain height error| [-]"
-    return None, None
+ERROR_MEASURES = (("nrmse_mean", "mean NRMSE of the measured profiles [-]"),
+                  ("fountain_height_error", "|fountain height error| [-]"),
+                  ("max_velocity_error", "|maximum spout velocity error| [-]"))
+
+
+def error_measures(rows):
+    """(key, axis label) of each error the cost figure plots, in ERROR_MEASURES order, keeping those
+    some run has: the mean NRMSE over the measured profiles and the magnitudes of the fountain-height
+    and maximum-velocity errors (relative to the measured values)."""
+    return [(k, lab) for k, lab in ERROR_MEASURES if any(np.isfinite(r.get(k, math.nan)) for r in rows)]
 
 
 def pareto_front(costs, errors):
@@ -356,18 +356,22 @@ def theta_figure(loaded, labels):
 
 
 def cost_figure(labels, rows):
-    key, label = primary_error(rows)
-    if key is None:
-        return {}
+    """cost-error.png: one panel per error measure, each run at (wall time per simulated second,
+    |error|), runs without that error left out of that panel, its Pareto front marked."""
     costs = [float(r["wall_per_sim"]) if r.get("wall_per_sim") is not None else math.nan for r in rows]
-    errors = [float(r.get(key, math.nan)) for r in rows]
-    ok = [i for i in range(len(rows)) if np.isfinite(costs[i]) and np.isfinite(errors[i]) and costs[i] > 0]
-    if not ok:
+    panels = []
+    for key, label in error_measures(rows):
+        errors = [abs(float(r.get(key, math.nan))) for r in rows]
+        ok = [i for i in range(len(rows)) if np.isfinite(costs[i]) and np.isfinite(errors[i]) and costs[i] > 0]
+        if ok:
+            front = pareto_front([costs[i] for i in ok], [errors[i] for i in ok])   # positions in ok
+            panels.append(figures.CostPanel(label, ok, [errors[i] for i in ok], [ok[j] for j in front]))
+    if not panels:
         return {}
-    front = pareto_front([costs[i] for i in ok], [errors[i] for i in ok])   # positions in ok
-    fig = figures.cost_error([labels[i] for i in ok], [costs[i] for i in ok], [errors[i] for i in ok], front, label)
-    return {"cost-error.png": (fig, "Cost against error: wall time per simulated second (run.json) against "
-                               f"{label.rsplit(' [', 1)[0]}; filled symbols and the step line: the Pareto front.")}
+    fig = figures.cost_error(labels, costs, panels)
+    names = ", ".join(p.error_label.rsplit(" [", 1)[0] for p in panels)
+    return {"cost-error.png": (fig, f"Cost against error: wall time per simulated second (run.json) against {names}, "
+                               "one panel each; filled symbols and the step line: the Pareto front of the panel.")}
 
 
 def fields_figures(loaded, labels):

@@ -84,21 +84,34 @@ def panels(panel_list, ncols=2, suptitle=""):
     return fig
 
 
-def cost_error(labels, costs, errors, front, error_label, cost_label="wall time per simulated second [s/s]"):
-    """Error against cost, one point per run; the Pareto front (indices `front`, cheapest first)
-    drawn as filled symbols joined by a step line, dominated runs as empty symbols."""
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
-    on = set(front)
-    for k, (lab, c, e) in enumerate(zip(labels, costs, errors)):
-        ax.plot([c], [e], MARKERS[k % len(MARKERS)], color=COLOURS[k % len(COLOURS)], ms=7,
-                mfc=COLOURS[k % len(COLOURS)] if k in on else "none", label=lab + (" (Pareto)" if k in on else ""))
-    if front:
-        ax.step([costs[i] for i in front], [errors[i] for i in front], where="post", color="k", lw=1,
-                label="Pareto front")
-    ax.set_xscale("log")
-    ax.set(xlabel=cost_label, ylabel=error_label, title="cost against error")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
+@dataclass
+class CostPanel:
+    """One panel of the cost figure: the runs `runs` (indices into the figure's labels and costs) at
+    `errors` (same order), the Pareto front `front` (run indices, cheapest first), y label `error_label`."""
+    error_label: str
+    runs: list
+    errors: list
+    front: list
+
+
+def cost_error(labels, costs, panels, cost_label="wall time per simulated second [s/s]"):
+    """Error against cost, one panel per CostPanel, one point per run (the same symbol and colour for
+    a run in every panel); the Pareto front drawn as filled symbols joined by a step line, dominated
+    runs as empty symbols."""
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 4.2), squeeze=False)
+    for n, (ax, p) in enumerate(zip(axes.flat, panels)):
+        on = set(p.front)
+        for k, e in zip(p.runs, p.errors):
+            colour = COLOURS[k % len(COLOURS)]
+            ax.plot([costs[k]], [e], MARKERS[k % len(MARKERS)], color=colour, ms=7, mfc=colour if k in on else "none",
+                    label=labels[k] + (" (Pareto)" if k in on else ""))
+        if p.front:
+            ax.step([costs[k] for k in p.front], [p.errors[p.runs.index(k)] for k in p.front], where="post",
+                    color="k", lw=1, label="Pareto front")
+        ax.set_xscale("log")
+        ax.set(xlabel=cost_label, ylabel=p.error_label, title=f"({chr(97 + n)}) cost against error")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
     fig.tight_layout()
     return fig
 

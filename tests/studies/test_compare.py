@@ -155,13 +155,32 @@ def test_refusals_exit_2_with_one_line_and_write_nothing(tmp_path, capsys, zhao)
 
 def test_cost_figure_marks_the_front_when_a_run_has_no_error(monkeypatch):
     """A run without an error (NaN: no fountain found) is left out of the cost figure, and the front
-    is marked among the others by position in what is plotted: runs b (cost 50, error 0.2) and
-    c (cost 80, error 0.1) are both on it (by hand), so the plotted front is [0, 1]."""
+    is marked among the others: runs b (cost 50, error 0.2) and c (cost 80, error 0.1) are both on
+    it (by hand), so the panel holds runs [1, 2] with the front [1, 2]."""
     seen = {}
-    monkeypatch.setattr(compare.figures, "cost_error",
-                        lambda labels, costs, errors, front, label: seen.update(labels=labels, front=front))
+    monkeypatch.setattr(compare.figures, "cost_error", lambda labels, costs, panels: seen.update(panels=panels))
     rows = [{"wall_per_sim": 10.0, "fountain_height_error": math.nan},
             {"wall_per_sim": 50.0, "fountain_height_error": -0.2},
             {"wall_per_sim": 80.0, "fountain_height_error": 0.1}]
     assert "cost-error.png" in compare.cost_figure(["a", "b", "c"], rows)
-    assert seen == {"labels": ["b", "c"], "front": [0, 1]}
+    [panel] = seen["panels"]
+    assert (panel.runs, panel.errors, panel.front) == ([1, 2], [0.2, 0.1], [1, 2])
+
+
+def test_cost_figure_has_one_panel_per_error(monkeypatch):
+    """Fountain-height and maximum-velocity errors each get a panel with its own front (by hand):
+    fountain |errors| 0.5, 0.2, 0.1 at costs 10, 50, 80 all improve on the cheaper ones, front
+    [0, 1, 2]; velocity |errors| 0.1, 0.3 (c has none): b is worse and dearer than a, front [0]. The
+    figure itself renders to a PNG."""
+    rows = [{"wall_per_sim": 10.0, "fountain_height_error": 0.5, "max_velocity_error": -0.1},
+            {"wall_per_sim": 50.0, "fountain_height_error": -0.2, "max_velocity_error": 0.3},
+            {"wall_per_sim": 80.0, "fountain_height_error": 0.1, "max_velocity_error": math.nan}]
+    fig, caption = compare.cost_figure(["a", "b", "c"], rows)["cost-error.png"]
+    assert compare.figures.png_bytes(fig).startswith(b"\x89PNG")
+    assert "against |fountain height error|, |maximum spout velocity error|, one panel each" in caption
+    seen = {}
+    monkeypatch.setattr(compare.figures, "cost_error", lambda labels, costs, panels: seen.update(panels=panels))
+    compare.cost_figure(["a", "b", "c"], rows)
+    fountain, velocity = seen["panels"]
+    assert (fountain.runs, fountain.errors, fountain.front) == ([0, 1, 2], [0.5, 0.2, 0.1], [0, 1, 2])
+    assert (velocity.runs, velocity.errors, velocity.front) == ([0, 1], [0.1, 0.3], [0])
