@@ -109,7 +109,8 @@ def cost_error(labels, costs, panels, cost_label="wall time per simulated second
             ax.step([costs[k] for k in p.front], [p.errors[p.runs.index(k)] for k in p.front], where="post",
                     color="k", lw=1, label="Pareto front")
         ax.set_xscale("log")
-        ax.set(xlabel=cost_label, ylabel=p.error_label, title=f"({chr(97 + n)}) cost against error")
+        measure = p.error_label.rsplit(" [", 1)[0]
+        ax.set(xlabel=cost_label, ylabel=p.error_label, title=f"({chr(97 + n)}) cost against {measure}")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
     fig.tight_layout()
