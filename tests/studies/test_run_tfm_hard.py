@@ -5,6 +5,8 @@ must run 0.5 s without NaN or a failed step, keep 0 <= alpha_s <= alpha_max (to 
 BOUND_TOL) and Theta >= 0 at every step, and conserve the solids: the volume in the bed plus what
 left through the outlet equals the patched volume (tfm.run's bookkeeping; the implicit upwind
 transport is conservative to round-off and the Newton tolerance)."""
+import tomllib
+
 import numpy as np
 import pytest
 
@@ -14,11 +16,9 @@ from tfm.solver import BOUND_TOL
 
 pytestmark = pytest.mark.validate
 
-PACKING_LIMIT = 0.65   # particles.packing_limit of zhao2008-slot
-
-
-def _check(out, packing_limit=PACKING_LIMIT):
+def _check(out):
     rec, ds = finished_run(out, ("pressure_drop", "bed_height", "particle_kinetic_energy"))
+    packing_limit = tomllib.loads(ds.attrs["scene"])["particles"]["packing_limit"]   # of the run's resolved scene
     assert rec["simulated_s"] == pytest.approx(0.5)
     lo, hi = rec["alpha_s_range"]
     assert -BOUND_TOL <= lo <= hi <= packing_limit + BOUND_TOL
@@ -55,5 +55,5 @@ def test_vila_85_m_per_s_jet_half_a_second(tmp_path):
                  "--set", "numerics.dt_gas=1e-4", "--set", "numerics.tfm_initial_fraction=0.59",
                  "--set", "numerics.end_time=0.5", "--set", "numerics.average_start=0.25",
                  "--set", "outputs.snapshot_interval=0.1"]) == 0
-    rec, ds = _check(out, packing_limit=0.65)
+    rec, ds = _check(out)
     assert np.nanmax(ds["gas_velocity_z"].values) > 20.0
