@@ -38,5 +38,8 @@ validate: setup
 bench: setup
 	$(VENV)/bin/spoutbed bench
 
+mutate: setup
+	$(PY) scripts/mutate_closures.py
+
 clean:
 	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache
