@@ -165,6 +165,9 @@ def _coupling():
 
 def _tfm():
     frac = r.open_interval(0.0, 1.0)
+    friction_params = (Param("angle_of_internal_friction", "deg", 28.5, "angle of internal friction phi",
+                             r.open_interval(0.0, 90.0)),
+                       Param("friction_packing_limit", "-", 0.5, "solids fraction above which friction acts", frac))
     return [
         Effect("granular-temperature-pde", "granular-temperature", TFM,
                "3/2 [d(alpha_s rho_s Theta)/dt + div(alpha_s rho_s Theta u_s)] = (-p_s I + tau_s):grad u_s "
@@ -196,17 +199,28 @@ def _tfm():
         Effect("frictional-viscosity-schaeffer", "frictional-viscosity", TFM,
                "mu_fr = p_fr sin(phi) / (2 sqrt(I_2D)) for alpha_s > alpha_fr",
                "seed 001 Table 2 (Schaeffer, J. Differ. Equations 66 (1987) 19)", "frictional viscosity",
-               (Param("angle_of_internal_friction", "deg", 28.5, "angle of internal friction phi",
-                      r.open_interval(0.0, 90.0)),
-                Param("friction_packing_limit", "-", 0.5, "solids fraction above which friction acts", frac))),
+               friction_params),
+        Effect("frictional-viscosity-srivastava-sundaresan", "frictional-viscosity", TFM,
+               "mu_fr = sqrt(2) p_fr sin(phi) / (2 sqrt(S:S + Theta/d^2)) for alpha_s > alpha_fr (critical state)",
+               "Srivastava & Sundaresan, Powder Technol. 129 (2003) 72, Eq. 19",
+               "frictional viscosity with the granular fluctuations",
+               friction_params),
+        Effect("frictional-pressure-ktgf", "frictional-pressure", TFM,
+               "p_fr = alpha_s rho_s Theta [1 + 2 (1 + e) alpha_s g0] for alpha_s > alpha_fr (the kinetic-theory "
+               "pressure, counted once in the momentum; the frictional viscosity scales with it)",
+               "seed 001 Table 2 (Fluent's based-ktgf frictional pressure; Lun et al., J. Fluid Mech. 140 (1984) 223)",
+               "frictional pressure from the kinetic theory",
+               (Param("friction_packing_limit", "-", 0.5, "solids fraction alpha_fr above which it acts", frac),)),
         Effect("frictional-pressure", "frictional-pressure", TFM,
-               "p_fr = Fr (alpha_s - alpha_fr)^n / (alpha_max - alpha_s)^p for alpha_s > alpha_fr",
-               "seed 001 Table 2 (Johnson & Jackson, J. Fluid Mech. 176 (1987) 67)",
-               "frictional pressure that diverges at the packing limit",
+               "p_fr = Fr (alpha_s - alpha_fr)^n / max(alpha_max - alpha_s, gap_floor)^p for alpha_s > alpha_fr",
+               "Johnson & Jackson, J. Fluid Mech. 176 (1987) 67; the gap floor of OpenFOAM's JohnsonJacksonSchaeffer "
+               "(alphaDeltaMin)",
+               "Johnson-Jackson frictional pressure with a finite gap floor",
                (Param("friction_packing_limit", "-", 0.5, "solids fraction alpha_fr above which it acts", frac),
                 Param("Fr", "Pa", 0.05, "coefficient Fr", r.positive()),
                 Param("n", "-", 2.0, "exponent n", r.positive()),
-                Param("p", "-", 5.0, "exponent p", r.positive()))),
+                Param("p", "-", 5.0, "exponent p", r.positive()),
+                Param("gap_floor", "-", 0.05, "floor of alpha_max - alpha_s in the denominator", frac))),
         Effect("wall-johnson-jackson", "solids-wall", TFM,
                "tau_w = -pi/6 sqrt(3) phi' alpha_s rho_s g0 sqrt(Theta) u_s,w/alpha_max; granular energy flux "
                "with wall restitution",

@@ -37,6 +37,12 @@ VARIABLES = {
     "gas_velocity_z": (FIELD, "m/s", "time-averaged vertical gas velocity", True),
     "pressure": (FIELD, "Pa", "time-averaged gauge pressure of the gas", True),
     "granular_temperature": (FIELD, "m2/s2", "time-averaged granular temperature Theta", False),
+    "solids_viscosity_kinetic": (FIELD, "Pa s", "time-averaged kinetic-collisional solids shear viscosity mu_s "
+                                 "(TFM)", False),
+    "solids_viscosity_artificial": (FIELD, "Pa s", "time-averaged isotropic artificial viscosity of the solids "
+                                    "momentum (TFM numerics, not physics)", False),
+    "gas_viscosity_artificial": (FIELD, "Pa s", "time-averaged isotropic artificial viscosity of the gas "
+                                 "momentum (TFM numerics, not physics)", False),
 }
 
 MODELS = ("tfm", "dem")

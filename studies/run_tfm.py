@@ -231,7 +231,10 @@ def run_scene(scene, out, resume=False, log=print):
         solids_volume_m2_per_m=result.solids_balance(),
         alpha_s_range=[float(np.min(series["alpha_s_min"])), float(np.max(series["alpha_s_max"]))] if steps else None,
         theta_min_m2_per_s2=float(np.min(series["theta_min"])) if steps else None,
-        drag=params.closures.drag, granular_temperature=params.closures.granular_temperature.effect, solids_wall=params.solids_wall.effect)
+        drag=params.closures.drag, granular_temperature=params.closures.granular_temperature.effect, solids_wall=params.solids_wall.effect,
+        gas_advection=params.gas_advection, solids_advection=params.solids_advection,
+        front_back_gap_m=params.front_back_gap,
+        spout_viscosity=spout_viscosity_ratio(scene, ds))
     if comm.rank == 0:
         results.write_result(ds, out)
         results.write_cost(record, out)
@@ -249,9 +252,27 @@ def run_scene(scene, out, resume=False, log=print):
                                                                  f"{out / 'snapshots'}" if snaps["written"] else "")]
 
 
+SPOUT_REGION = "|x| <= geometry.inlet_width, 0 < z <= H0 (the static bed height)"
+"""Where run.json averages the viscosities for ``spout_viscosity_ratio``."""
+
+
+def spout_viscosity_ratio(scene, ds):
+    """Spout means (SPOUT_REGION, over the averaging-grid cells) of the time-averaged kinetic and
+    artificial solids viscosities (Pa s) and their ratio artificial / kinetic; None without them."""
+    if "solids_viscosity_kinetic" not in ds:
+        return None
+    from .tfm_params import static_bed_height
+    inside = (abs(ds["x"]) <= scene.geometry.inlet_width) & (ds["z"] > 0.0) & (ds["z"] <= static_bed_height(scene))
+    kinetic = float(ds["solids_viscosity_kinetic"].where(inside).mean())
+    artificial = float(ds["solids_viscosity_artificial"].where(inside).mean())
+    return {"region": SPOUT_REGION, "kinetic_pa_s": kinetic, "artificial_pa_s": artificial,
+            "artificial_over_kinetic": artificial / kinetic if kinetic > 0 else None}
+
+
 def _result_dataset(scene, result, comm, cell_sampler, x, z, inside, cells, scene_toml):
     """The results-schema Dataset of a finished run (module docstring, items 3-4)."""
     from tfm.grid_sampling import GridSampler
+    from tfm.run import VISCOSITY_FIELDS
 
     from . import results
     own_c, own_n = result.owned["cell"], result.owned["node"]
@@ -275,6 +296,8 @@ def _result_dataset(scene, result, comm, cell_sampler, x, z, inside, cells, scen
         "gas_velocity_z": nodes_of(avg["u_g"], 1, 2),
         "pressure": nodes_of(avg["p"]) + scene.operating.outlet_pressure,
     }
+    fields.update({name: cells_of(avg[name]) if name in avg else np.zeros_like(fields["solids_fraction"])
+                   for name in VISCOSITY_FIELDS})   # a phase without artificial viscosity has 0
     s = result.series
     series = {"pressure_drop": s["pressure_drop"], "bed_height": s["dense_bed_height"],
               "particle_kinetic_energy": s["solids_kinetic_energy"] * scene.geometry.depth}
@@ -285,6 +308,9 @@ def _result_dataset(scene, result, comm, cell_sampler, x, z, inside, cells, scen
                                      "algebraic (effect granular-temperature-algebraic)"),
         "tfm_element": result.solver.params.element,
         "tfm_gas_advection": result.solver.params.gas_advection,
+        "tfm_solids_advection": result.solver.params.solids_advection,
+        "tfm_front_back_gap_m": (float(result.solver.params.front_back_gap)
+                                 if result.solver.params.front_back_gap is not None else "none"),
         "averaging": "solids_velocity_* and granular_temperature phase-weighted <alpha_s f>/<alpha_s> (NaN where "
                      "<alpha_s> < 1e-6); solids_fraction, gas velocity and pressure plain time averages",
         "averaged_time_s": float(result.averaged_time),

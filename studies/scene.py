@@ -81,7 +81,9 @@ class Particles:
 @dataclass(frozen=True)
 class Walls:
     gas: str = key("no-slip", doc="gas condition at walls: 'no-slip' or 'slip'", rule=r.one_of("no-slip", "slip"))
-    front_back: bool = key(True, doc="pseudo-2D slot: particles meet front and back walls (DEM)")
+    front_back: bool = key(True, doc="pseudo-2D slot: front and back walls geometry.depth apart; the DEM "
+                           "particles meet them, the planar TFM feels their depth-averaged shear (gas: "
+                           "12 mu_g u_g / D^2, solids: the Johnson-Jackson wall over the depth; tfm/front_back_walls.py)")
 
 
 @dataclass(frozen=True)
@@ -113,9 +115,17 @@ class Numerics:
     tfm_element: str = key("P1-P1", doc="TFM velocity-pressure elements: 'P1-P1' (equal order, PSPG-stabilised, "
                            "tfm/pressure_stabilisation.py) or 'P2-P1' (Taylor-Hood, about 5x the cost per step)",
                            rule=r.one_of("P1-P1", "P2-P1"))
-    tfm_gas_advection: str = key("upwind-viscosity", doc="TFM stabilisation of the gas advection: "
-                                 "'upwind-viscosity' (isotropic, alpha_g rho_g |u| h / 4) or 'supg' (streamline "
-                                 "upwind Petrov-Galerkin, tfm/coupled_forms.py)", rule=r.one_of("upwind-viscosity", "supg"))
+    tfm_gas_advection: str = key("supg", doc="TFM stabilisation of the gas advection: 'supg' (streamline "
+                                 "upwind Petrov-Galerkin, consistent, tfm/coupled_forms.py) or 'upwind-viscosity' "
+                                 "(isotropic artificial viscosity alpha_g rho_g |u| h / 4, the default until "
+                                 "2026-12-17)", rule=r.one_of("upwind-viscosity", "supg"))
+    tfm_solids_advection: str = key("upwind-viscosity", doc="TFM stabilisation of the solids advection: "
+                                    "'upwind-viscosity' (isotropic alpha_s rho_s |u_s| h / 4; written to result.nc "
+                                    "as solids_viscosity_artificial) or 'supg' (consistent, but alone not yet stable "
+                                    "for the dilute solids of a jet: docs/tfm.md)", rule=r.one_of("upwind-viscosity", "supg"))
+    tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
+                                  "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
+                                  "the CFD-DEM gas step", rule=r.positive())
     tfm_initial_fraction: float = key(0.65, doc="TFM: solids fraction patched below bed_height at t = 0",
                                       rule=r.open_interval(0.0, 0.74))
 

@@ -11,8 +11,10 @@ with the parameters the scene gave (defaults of studies/effect_catalog.py filled
   solids-pressure          solids-pressure-lun                 Closures.solids_pressure
   granular-viscosity       viscosity-syamlal-obrien, -gidaspow Closures.granular_viscosity
   bulk-viscosity           bulk-viscosity-lun (or none)        Closures.bulk_viscosity
-  frictional-viscosity     frictional-viscosity-schaeffer      FrictionalViscositySchaeffer (or None)
-  frictional-pressure      frictional-pressure                 FrictionalPressureJohnsonJackson (or None)
+  frictional-viscosity     frictional-viscosity-schaeffer,     FrictionalViscositySchaeffer,
+                           -srivastava-sundaresan              FrictionalViscositySrivastavaSundaresan (or None)
+  frictional-pressure      frictional-pressure-ktgf,           FrictionalPressureKTGF,
+                           frictional-pressure                 FrictionalPressureJohnsonJackson (or None)
   solids-wall              wall-johnson-jackson, -no-slip,     WallJohnsonJackson, WallNoSlip, WallFreeSlip
                            -free-slip
 
@@ -21,10 +23,12 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
   particles.diameter, density, restitution, packing_limit -> Particles(d, rho_s, e_ss, alpha_max)
   gas.density, viscosity                                  -> Gas(rho_g, mu_g)
   operating.inlet_velocity, ramp_time                     -> Inlet(velocity, ramp_time): u_in(t) ramped linearly
-  numerics.dt_gas, end_time                               -> TimeStepping(dt, t_end, dt_min = DT_MIN_FRACTION dt)
+  numerics.tfm_dt (or dt_gas), end_time                   -> TimeStepping(dt, t_end, dt_min = DT_MIN_FRACTION dt)
   numerics.tfm_initial_fraction, static bed height H0     -> initial_alpha_s, bed_height (patched bed, seed 001)
   numerics.tfm_element                                    -> element ('P1-P1' or 'P2-P1')
-  numerics.tfm_gas_advection                              -> gas_advection ('upwind-viscosity' or 'supg')
+  numerics.tfm_gas_advection, tfm_solids_advection       -> gas_advection, solids_advection ('supg' or
+                                                             'upwind-viscosity')
+  walls.front_back, geometry.depth                        -> front_back_gap (D, or None without those walls)
   walls.gas                                               -> gas_wall_slip(scene) (TFMSolver option)
 
 operating.outlet_pressure is a constant gauge offset of an incompressible gas: the engine keeps
@@ -59,16 +63,26 @@ _KEYS = {
     "Particles.e_ss": "particles.restitution", "Particles.alpha_max": "particles.packing_limit",
     "Gas.rho_g": "gas.density", "Gas.mu_g": "gas.viscosity",
     "Inlet.velocity": "operating.inlet_velocity", "Inlet.ramp_time": "operating.ramp_time",
-    "TimeStepping.dt": "numerics.dt_gas", "TimeStepping.t_end": "numerics.end_time",
-    "TimeStepping.dt_min": "numerics.dt_gas", "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
+    "TimeStepping.dt": "numerics.tfm_dt", "TimeStepping.t_end": "numerics.end_time",
+    "TimeStepping.dt_min": "numerics.tfm_dt", "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
     "TFMParams.bed_height": "particles.bed_height", "TFMParams.element": "numerics.tfm_element",
     "TFMParams.gas_advection": "numerics.tfm_gas_advection",
+    "TFMParams.solids_advection": "numerics.tfm_solids_advection",
+    "TFMParams.front_back_gap": "geometry.depth",
     "FrictionalViscositySchaeffer.": "effects.frictional-viscosity-schaeffer.",
+    "FrictionalViscositySrivastavaSundaresan.": "effects.frictional-viscosity-srivastava-sundaresan.",
     "FrictionalPressureJohnsonJackson.": "effects.frictional-pressure.",
+    "FrictionalPressureKTGF.": "effects.frictional-pressure-ktgf.",
     "WallJohnsonJackson.": "effects.wall-johnson-jackson.",
     "Closures.frictional_viscosity": "effects.frictional-viscosity-schaeffer",
     "Closures.": "effects",
 }
+
+
+FRICTIONAL_PRESSURES = {"frictional-pressure": tp.FrictionalPressureJohnsonJackson,
+                        "frictional-pressure-ktgf": tp.FrictionalPressureKTGF}
+FRICTIONAL_VISCOSITIES = {"frictional-viscosity-schaeffer": tp.FrictionalViscositySchaeffer,
+                          "frictional-viscosity-srivastava-sundaresan": tp.FrictionalViscositySrivastavaSundaresan}
 
 
 def _scene_key(message):
@@ -114,11 +128,11 @@ def closures(scene) -> tp.Closures:
     viscosity = _in_group(effects, "frictional-viscosity")
     pressure = _in_group(effects, "frictional-pressure")
     if viscosity is not None and pressure is None:
-        raise SceneError("effects.frictional-viscosity-schaeffer", "requires effect 'frictional-pressure' in "
-                         "the TFM (the Schaeffer viscosity is p_fr sin(phi) / (2 sqrt(I_2D)))")
+        raise SceneError(f"effects.{viscosity.name}", "requires a frictional-pressure effect in "
+                         "the TFM (the frictional viscosity scales with p_fr)")
     if viscosity is not None and viscosity["friction_packing_limit"] != pressure["friction_packing_limit"]:
-        raise SceneError("effects.frictional-viscosity-schaeffer.friction_packing_limit",
-                         f"must equal effects.frictional-pressure.friction_packing_limit "
+        raise SceneError(f"effects.{viscosity.name}.friction_packing_limit",
+                         f"must equal effects.{pressure.name}.friction_packing_limit "
                          f"({pressure['friction_packing_limit']})", viscosity["friction_packing_limit"])
     bulk = _in_group(effects, "bulk-viscosity")
     return _built(lambda: tp.Closures(
@@ -129,9 +143,9 @@ def closures(scene) -> tp.Closures:
         solids_pressure=_in_group(effects, "solids-pressure").name,
         granular_viscosity=_in_group(effects, "granular-viscosity").name,
         bulk_viscosity=bulk.name if bulk is not None else None,
-        frictional_viscosity=_built(lambda: tp.FrictionalViscositySchaeffer(**viscosity.values))
+        frictional_viscosity=_built(lambda: FRICTIONAL_VISCOSITIES[viscosity.name](**viscosity.values))
         if viscosity is not None else None,
-        frictional_pressure=_built(lambda: tp.FrictionalPressureJohnsonJackson(**pressure.values))
+        frictional_pressure=_built(lambda: FRICTIONAL_PRESSURES[pressure.name](**pressure.values))
         if pressure is not None else None))
 
 
@@ -160,6 +174,17 @@ def gas_wall_slip(scene) -> bool:
     return scene.walls.gas == "slip"
 
 
+def tfm_dt(scene) -> float:
+    """numerics.tfm_dt, or numerics.dt_gas when the scene gives none."""
+    n = scene.numerics
+    return n.tfm_dt if n.tfm_dt is not None else n.dt_gas
+
+
+def front_back_gap(scene):
+    """geometry.depth when the slot has front and back walls (walls.front_back), else None."""
+    return scene.geometry.depth if scene.walls.front_back else None
+
+
 def tfm_params(scene) -> tp.TFMParams:
     """The scene as tp.TFMParams (module docstring); NotAvailable or SceneError before any meshing."""
     check_geometry(scene)
@@ -170,8 +195,11 @@ def tfm_params(scene) -> tp.TFMParams:
                                             alpha_max=p.packing_limit))
     gas = _built(lambda: tp.Gas(rho_g=g.density, mu_g=g.viscosity))
     inlet = _built(lambda: tp.Inlet(velocity=op.inlet_velocity, ramp_time=op.ramp_time))
-    time = _built(lambda: tp.TimeStepping(dt=n.dt_gas, t_end=n.end_time, dt_min=DT_MIN_FRACTION * n.dt_gas))
+    dt = tfm_dt(scene)
+    time = _built(lambda: tp.TimeStepping(dt=dt, t_end=n.end_time, dt_min=DT_MIN_FRACTION * dt))
     return _built(lambda: tp.TFMParams(particles=particles, gas=gas, closures=c, solids_wall=wall, inlet=inlet,
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        gas_advection=n.tfm_gas_advection,
+                                       solids_advection=n.tfm_solids_advection,
+                                       front_back_gap=front_back_gap(scene),
                                        bed_height=static_bed_height(scene)))

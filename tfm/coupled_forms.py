@@ -28,22 +28,32 @@ In the solids momentum a = max(alpha_s, ALPHA_FLOOR) (twoPhaseEulerFoam's alphaM
 carry "virtual" particles at the floor fraction that follow drag and buoyancy, so the system is never
 singular; gravity acts on alpha_s itself (virtual particles falling freely through the freeboard onto
 the bed surface made the step diverge), as do the continuity equations. beta, g0 and the alpha_s
-of the viscosities are lagged at the old state (Picard in time), as is the strain of the Schaeffer
+of the viscosities are lagged at the old state (Picard in time), as is the strain of the frictional
 viscosity (bounded by MU_FRICTION_MAX); Theta is whatever the caller passes: tfm.solver passes the
 algebraic Theta of the new u_s and alpha_s (implicit, tfm.solver.IMPLICIT_THETA), since a lagged
-Theta made the kinetic-collisional pressure flip-flop. Both phases carry a lagged upwind-equivalent
-artificial viscosity (UPWIND_VISCOSITY) that stabilises the P2 advection.
+Theta made the kinetic-collisional pressure flip-flop, or the transported Theta of the last step.
+
+Advection of each phase is stabilised by SUPG (``streamline_upwind``: consistent, along the
+streamlines only; the default since 2026-12-17) or by the lagged isotropic artificial viscosity
+UPWIND_VISCOSITY (``upwind_stress``, the earlier default, kept for comparison: it is not consistent
+and widened the spout, docs/tfm.md). With front and back walls (a pseudo-2D slot,
+tfm.front_back_walls) each phase has the linear sink of their depth-averaged shear. Beyond the
+packing limit the solids pressure has the soft bound of tfm.closures.frictional_stress.
 """
 import ufl
 
 from coupling.drag import law_for
 from coupling.math_ops import UFL_OPS
-from tfm.closures.frictional_stress import frictional_pressure_johnson_jackson, frictional_viscosity_schaeffer
+from tfm.closures.frictional_stress import (frictional_pressure_johnson_jackson, frictional_pressure_ktgf,
+                                            frictional_viscosity_schaeffer, frictional_viscosity_srivastava_sundaresan,
+                                            packing_pressure)
 from tfm.closures.granular_energy import viscous_stress
 from tfm.closures.granular_viscosity import VISCOSITIES, bulk_viscosity_lun
 from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.solids_pressure import solids_pressure_lun
 from tfm.closures.strain_rate import second_invariant_deviatoric, strain_rate
+from tfm.front_back_walls import sink
+from tfm.params import FrictionalPressureJohnsonJackson, FrictionalPressureKTGF, FrictionalViscositySrivastavaSundaresan
 from tfm.phase_momentum import gas_stress, phase_momentum_residual
 from tfm.pressure_stabilisation import pressure_stabilisation, stabilisation_parameter
 from tfm.solids_continuity import upwind_flux_form
@@ -80,41 +90,79 @@ def exchange_coefficient(closures, c, alpha_s, u_g, u_s):
     return law_for(closures.drag)(UFL_OPS, alpha_g, slip, c.d, c.rho_g, c.mu_g)
 
 
-def frictional_pressure(closures, c, alpha_s):
-    """p_fr(alpha_s) (Johnson-Jackson), 0 when the scene has no frictional pressure."""
+def frictional_pressure(closures, c, alpha_s, theta, g0):
+    """p_fr of the scene's frictional-pressure effect (tfm.closures.frictional_stress), 0 without one:
+    Johnson-Jackson with its gap floor, or the kinetic-theory pressure above alpha_fr (based-ktgf)."""
     fp = closures.frictional_pressure
     if fp is None:
         return 0.0 * alpha_s
-    return frictional_pressure_johnson_jackson(alpha_s, fp.friction_packing_limit, c.alpha_max, fp.Fr, fp.n, fp.p)
+    if isinstance(fp, FrictionalPressureKTGF):
+        return frictional_pressure_ktgf(alpha_s, fp.friction_packing_limit, c.rho_s, theta, c.e, g0)
+    return frictional_pressure_johnson_jackson(alpha_s, fp.friction_packing_limit, c.alpha_max, fp.Fr, fp.n, fp.p,
+                                               fp.gap_floor)
 
 
 def solids_pressure(closures, c, alpha_s, theta, alpha_s_old):
-    """P_s = p_s,Lun(alpha_s, Theta, g0(alpha_s_old)) + p_fr(alpha_s) (seed 001 Table 2); g0 is lagged
-    (its derivative is infinite at alpha_s = 0)."""
+    """P_s = p_s,Lun(alpha_s, Theta, g0(alpha_s_old)) [+ p_fr(alpha_s) of Johnson-Jackson] + p_pack(alpha_s)
+    (seed 001 Table 2; the based-ktgf frictional pressure is the Lun pressure itself, counted once; the
+    soft packing bound of tfm.closures.frictional_stress.packing_pressure); g0 is lagged (its
+    derivative is infinite at alpha_s = 0)."""
     g0 = radial_distribution_lun(alpha_s_old, c.alpha_max)
-    return solids_pressure_lun(alpha_s, c.rho_s, theta, c.e, g0) + frictional_pressure(closures, c, alpha_s)
+    pressure = solids_pressure_lun(alpha_s, c.rho_s, theta, c.e, g0) + packing_pressure(alpha_s, c.alpha_max)
+    if isinstance(closures.frictional_pressure, FrictionalPressureJohnsonJackson):
+        pressure = pressure + frictional_pressure(closures, c, alpha_s, theta, g0)
+    return pressure
 
 
-def solids_viscous_stress(closures, c, alpha_s, theta, u_s_old, u_s):
-    """tau_s(u_s) = 2 mu_s D + (lambda_s - 2/3 mu_s) tr D I with mu_s = mu_kin-col + mu_fr and lambda_s
-    evaluated at the old state (alpha_s, Theta, u_s_old) (MFIX guide; Schaeffer 1987)."""
+def solids_viscosities(closures, c, alpha_s, theta, u_s_old):
+    """(mu_s, lambda_s) with mu_s = mu_kin-col + mu_fr + SOLIDS_VISCOSITY_FLOOR a, all at the old state
+    (alpha_s, Theta, u_s_old) (MFIX guide; Schaeffer 1987)."""
     g0 = radial_distribution_lun(alpha_s, c.alpha_max)
     args = (alpha_s, c.rho_s, c.d, theta, c.e, g0)
     mu = VISCOSITIES[closures.granular_viscosity](*args)
     fv = closures.frictional_viscosity
     if fv is not None:
         i2d = second_invariant_deviatoric(strain_rate(u_s_old))
-        mu = mu + frictional_viscosity_schaeffer(frictional_pressure(closures, c, alpha_s), alpha_s,
-                                                 fv.friction_packing_limit, i2d, fv.angle_of_internal_friction)
+        p_fr = frictional_pressure(closures, c, alpha_s, theta, g0)
+        if isinstance(fv, FrictionalViscositySrivastavaSundaresan):
+            mu = mu + frictional_viscosity_srivastava_sundaresan(p_fr, alpha_s, fv.friction_packing_limit, i2d,
+                                                                 theta, c.d, fv.angle_of_internal_friction)
+        else:
+            mu = mu + frictional_viscosity_schaeffer(p_fr, alpha_s, fv.friction_packing_limit, i2d,
+                                                     fv.angle_of_internal_friction)
     lam = bulk_viscosity_lun(*args) if closures.bulk_viscosity is not None else 0.0 * alpha_s
-    mu = mu + momentum_fraction(alpha_s) * SOLIDS_VISCOSITY_FLOOR
+    return mu + momentum_fraction(alpha_s) * SOLIDS_VISCOSITY_FLOOR, lam
+
+
+def solids_viscous_stress(closures, c, alpha_s, theta, u_s_old, u_s):
+    """tau_s(u_s) = 2 mu_s D + (lambda_s - 2/3 mu_s) tr D I with the viscosities of
+    ``solids_viscosities`` (old state)."""
+    mu, lam = solids_viscosities(closures, c, alpha_s, theta, u_s_old)
     return viscous_stress(mu, lam, strain_rate(u_s))
+
+
+def artificial_viscosities(closures, alpha_s, u_g, u_s, h, rho_g, rho_s, gas_advection, solids_advection):
+    """{'solids': mu_art,s[, 'gas': mu_art,g]} (Pa s): the isotropic artificial viscosities in the
+    momentum of each phase, SOLIDS_VISCOSITY_FLOOR a (+ the upwind viscosity of ``upwind_stress`` where
+    the solids advection uses it) and, only where the gas advection uses it, the gas upwind viscosity
+    (with SUPG the gas has none). For output beside the kinetic-theory viscosity."""
+    a = momentum_fraction(alpha_s)
+    out = {"solids": SOLIDS_VISCOSITY_FLOOR * a}
+    if solids_advection == "upwind-viscosity":
+        out["solids"] = out["solids"] + upwind_viscosity(a, rho_s, u_s, h)
+    if gas_advection == "upwind-viscosity":
+        out["gas"] = upwind_viscosity(1.0 - alpha_s, rho_g, u_g, h)
+    return out
+
+
+def upwind_viscosity(alpha_n, rho, u_n, h):
+    """mu_up = alpha^n rho UPWIND_VISCOSITY |u^n| h (Pa s)."""
+    return alpha_n * rho * UPWIND_VISCOSITY * ufl.sqrt(ufl.inner(u_n, u_n) + SLIP_FLOOR ** 2) * h
 
 
 def upwind_stress(alpha_n, rho, u_n, u, h):
     """2 mu_up D(u) with mu_up = alpha^n rho UPWIND_VISCOSITY |u^n| h (lagged; see UPWIND_VISCOSITY)."""
-    speed = ufl.sqrt(ufl.inner(u_n, u_n) + SLIP_FLOOR ** 2)
-    return 2.0 * alpha_n * rho * UPWIND_VISCOSITY * speed * h * strain_rate(u)
+    return 2.0 * upwind_viscosity(alpha_n, rho, u_n, h) * strain_rate(u)
 
 
 def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
@@ -122,14 +170,15 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
     phase: the strong momentum residual R tested with the streamline derivative of the test function,
 
         s(w; v) = tau_m R . (grad v) u^n dx,
-        tau_m = [(2/dt)^2 + (2 |u^n|/h)^2 + (4 mu/(rho h^2))^2 + (beta/(alpha rho))^2]^(-1/2)  (s),
+        tau_m = [(2/dt)^2 + (2 |u^n|/h)^2 + (4 mu/(alpha rho h^2))^2 + (beta/(alpha rho))^2]^(-1/2)  (s),
 
-    (alpha, u^n lagged; steady without dt: no 2/dt term). Consistent (R = 0 for the exact solution) and diffusive along u^n only:
-    at high cell Peclet number it acts as a streamline viscosity alpha rho |u| h / 2, with no
-    crosswind part to spread a jet; where drag dominates (inside a bed) tau_m -> alpha rho/beta
-    and the term vanishes with the residual."""
+    (alpha, u^n, mu lagged; steady without dt: no 2/dt term; mu is the phase's dynamic viscosity per
+    unit volume of mixture, so mu/(alpha rho) is its kinematic viscosity). Consistent (R = 0 for the
+    exact solution) and diffusive along u^n only: at high cell Peclet number it acts as a streamline
+    viscosity alpha rho |u| h / 2, with no crosswind part to spread a jet; where drag dominates (inside
+    a bed) tau_m -> alpha rho/beta and the term vanishes with the residual."""
     speed2 = ufl.inner(u_n, u_n) + SLIP_FLOOR ** 2
-    nu = mu / rho
+    nu = mu / (alpha_n * rho)
     rate2 = 4.0 * speed2 / h ** 2 + (4.0 * nu / h ** 2) ** 2 + (beta / (alpha_n * rho)) ** 2
     if dt is not None:
         rate2 = rate2 + (2.0 / dt) ** 2
@@ -138,13 +187,15 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 
 
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
-                     gas_advection="upwind-viscosity"):
+                     gas_advection="supg", solids_advection="supg", front_back=None):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
     continuity the equal-order pressure stabilisation of tfm.pressure_stabilisation with the gas
-    momentum residual (P1-P1 elements). ``gas_advection`` (tfm.params.GAS_ADVECTION) stabilises the gas
-    advection by the isotropic ``upwind_stress`` or by ``streamline_upwind`` (SUPG)."""
+    momentum residual (P1-P1 elements). ``gas_advection`` and ``solids_advection``
+    (tfm.params.ADVECTION) stabilise each phase's advection by the isotropic ``upwind_stress`` or by
+    ``streamline_upwind`` (SUPG). ``front_back`` = (k_g, k_s), the sink coefficients of the front and
+    back walls (tfm.front_back_walls, lagged), or None: f_q = -k_q u_q in each phase's momentum."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -152,27 +203,40 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     a, a_n = momentum_fraction(alpha_s), momentum_fraction(alpha_sn)
     beta = exchange_coefficient(closures, c, alpha_sn, u_gn, u_sn)
     h = ufl.CellDiameter(extract_domain(w))
-    sigma_s = (solids_viscous_stress(closures, c, alpha_sn, theta, u_sn, u_s)
-               + upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
+    k_g, k_s = front_back if front_back is not None else (None, None)
+    mu_s, lam_s = solids_viscosities(closures, c, alpha_sn, theta, u_sn)
+    sigma_s = (viscous_stress(mu_s, lam_s, strain_rate(u_s))
                - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
+    if solids_advection == "upwind-viscosity":
+        sigma_s = sigma_s + upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
 
     tau_g = gas_stress(alpha_g, c.mu_g, u_g)
     if gas_advection == "upwind-viscosity":
         tau_g = tau_g + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h)
     gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, tau_g, beta, u_s,
                                   c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True)
+    r_g = gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c)
+    if k_g is not None:
+        gas += sink(k_g, u_g, v_g) * dx
+        r_g = r_g + k_g * u_g
     if gas_advection == "supg":
-        gas += streamline_upwind(alpha_gn, c.rho_g, c.mu_g, beta, u_gn, h, c.dt, v_g,
-                                 gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c), dx)
+        gas += streamline_upwind(alpha_gn, c.rho_g, alpha_gn * c.mu_g, beta, u_gn, h, c.dt, v_g, r_g, dx)
     gravity_on_solids = ufl.max_value(alpha_s, 0.0) / a * c.g  # a (alpha_s/a) rho_s g = alpha_s rho_s g
     solids = phase_momentum_residual(u_s, v_s, p, a, c.rho_s, sigma_s, beta, u_g, gravity_on_solids, dx=dx,
                                      u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True)
+    if k_s is not None:
+        solids += sink(k_s, u_s, v_s) * dx
+    if solids_advection == "supg":
+        r_s = solids_strong_residual(u_s, u_sn, p, a, alpha_s, beta, u_g, c)
+        if k_s is not None:
+            r_s = r_s + k_s * u_s
+        solids += streamline_upwind(a_n, c.rho_s, mu_s, beta, u_sn, h, c.dt, v_s, r_s, dx)
     n = ufl.FacetNormal(extract_domain(w))
     mixture_flux = alpha_g * u_g + alpha_s * u_s
     mixture = -ufl.inner(mixture_flux, ufl.grad(q)) * dx + ufl.inner(mixture_flux, n) * q * ds_all
     if stabilise_pressure:
         tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, c.dt)
-        mixture += pressure_stabilisation(tau, gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c), q, dx)
+        mixture += pressure_stabilisation(tau, r_g, q, dx)
     transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow)
     return gas + solids + mixture + transport
 
@@ -180,9 +244,18 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
 def gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c):
     """R_g = alpha_g rho_g [(u_g - u_g^n)/dt + (grad u_g) u_g] + alpha_g grad p + beta (u_g - u_s)
     - alpha_g rho_g g: the gas momentum balance in strong form without its viscous second
-    derivatives (zero inside P1 cells), for tfm.pressure_stabilisation."""
+    derivatives (zero inside P1 cells), for tfm.pressure_stabilisation and SUPG."""
     return (alpha_g * c.rho_g * ((u_g - u_gn) / c.dt + ufl.grad(u_g) * u_g) + alpha_g * ufl.grad(p)
             + beta * (u_g - u_s) - alpha_g * c.rho_g * c.g)
+
+
+def solids_strong_residual(u_s, u_sn, p, a, alpha_s, beta, u_g, c):
+    """R_s = a rho_s [(u_s - u_s^n)/dt + (grad u_s) u_s] + a grad p + beta (u_s - u_g) - alpha_s rho_s g:
+    the solids momentum balance in strong form inside a cell, for SUPG. The solids-pressure gradient
+    and the viscous second derivatives are zero there (P_s is a function of the cellwise-constant
+    alpha_s and Theta; P1 velocities), so, as for the gas, they are left out."""
+    return (a * c.rho_s * ((u_s - u_sn) / c.dt + ufl.grad(u_s) * u_s) + a * ufl.grad(p)
+            + beta * (u_s - u_g) - ufl.max_value(alpha_s, 0.0) * c.rho_s * c.g)
 
 
 def extract_domain(expr):

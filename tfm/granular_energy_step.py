@@ -22,11 +22,13 @@ with the new alpha_s, u_s, u_g of the step and the closures of tfm.closures at t
   MFIX's Schaeffer model), and the compression work -p_s div u_s > 0.
 
 The matrix is then an M-matrix (positive diagonal, non-positive neighbours) and the right-hand side
-non-negative, so Theta^(n+1) >= 0 at every step without clipping. The momentum step of the next
+non-negative, so Theta^(n+1) >= 0 at every step without clipping. Above, Theta is capped by
+tfm.theta_bounds (dilute cells; ``capped_cells`` counts where the cap acted in the last step). The momentum step of the next
 time step uses this Theta (lagged): it enters the solids pressure and viscosities as a known field.
 """
 from __future__ import annotations
 
+import numpy as np
 import ufl
 from dolfinx import fem
 from dolfinx.fem.petsc import assemble_matrix, assemble_vector, create_matrix, create_vector
@@ -42,6 +44,7 @@ from tfm.closures.strain_rate import strain_rate
 from tfm.coupled_forms import exchange_coefficient, momentum_fraction
 from tfm.params import WallJohnsonJackson
 from tfm.solids_continuity import upwind_flux_form
+from tfm.theta_bounds import theta_cap
 
 CONDUCTIVITY_THETA_FLOOR = 1e-10
 """Added (m2/s2) to Theta^n inside k_Theta ~ sqrt(Theta): a cold bed still conducts a little."""
@@ -54,7 +57,7 @@ class GranularEnergyStep:
     the DG0 Function holding Theta^n on entry and Theta^(n+1) after ``step``; ``c``: its constants;
     ``pde``: tfm.params.GranularTemperaturePDE; ``ds``: the tagged boundary measure."""
 
-    def __init__(self, w, w_n, theta, c, closures, pde, solids_wall, ds, dx=ufl.dx):
+    def __init__(self, w, w_n, theta, c, closures, pde, solids_wall, ds, dx=ufl.dx, front_back_gap=None):
         self.theta = theta
         Q = theta.function_space
         T, v = ufl.TrialFunction(Q), ufl.TestFunction(Q)
@@ -84,12 +87,14 @@ class GranularEnergyStep:
         if isinstance(solids_wall, WallJohnsonJackson):
             n = ufl.FacetNormal(Q.mesh)
             slip = u_s - ufl.dot(u_s, n) * n
-            wall_args = (a, c.rho_s, g0, c.alpha_max, solids_wall.specularity)
-            production = wall_shear_coefficient(a, c.rho_s, th_n, g0, c.alpha_max,
-                                                solids_wall.specularity) * ufl.inner(slip, slip)
-            per_theta_3_2 = -wall_energy_flux(*wall_args[:2], 1.0, *wall_args[2:], solids_wall.restitution_wall, 0.0)
-            form += (per_theta_3_2 * ufl.sqrt(th_n) * T - production) * v * ds(tags.WALL)
+            wall = self._wall_flux(a, c, g0, th_n, solids_wall, T, slip)
+            form += wall * v * ds(tags.WALL)
+            if front_back_gap is not None:  # both front and back walls, over the depth (tfm.front_back_walls)
+                form += 2.0 / front_back_gap * self._wall_flux(a, c, g0, th_n, solids_wall, T, u_s) * v * dx
         self.a, self.L = fem.form(ufl.lhs(form)), fem.form(ufl.rhs(form))
+        self._alpha_dofs = w.function_space.sub(3).collapse()[1]
+        self._w = w
+        self.capped_cells = 0
         self.A = create_matrix(self.a)
         self.b = create_vector(self.L)
         self.ksp = PETSc.KSP().create(Q.mesh.comm)
@@ -98,6 +103,19 @@ class GranularEnergyStep:
         pc = self.ksp.getPC()
         pc.setType("lu")
         pc.setFactorSolverType("mumps")
+
+    def _alpha_values(self):
+        """alpha_s per cell of the new state (DG0 dofs in the order of theta's space)."""
+        return self._w.x.array[self._alpha_dofs]
+
+    @staticmethod
+    def _wall_flux(a, c, g0, th_n, wall, T, slip):
+        """-q_w of tfm.closures.johnson_jackson_wall with its dissipation implicit, C sqrt(Theta^n) T,
+        and its slip production c_w |slip|^2 explicit (the wall's term of the weak form, per area)."""
+        production = wall_shear_coefficient(a, c.rho_s, th_n, g0, c.alpha_max, wall.specularity) * ufl.inner(slip, slip)
+        per_theta_3_2 = -wall_energy_flux(a, c.rho_s, 1.0, g0, c.alpha_max, wall.specularity,
+                                          wall.restitution_wall, 0.0)
+        return per_theta_3_2 * ufl.sqrt(th_n) * T - production
 
     def step(self):
         """Theta^(n+1) from the solver's accepted state; returns it (the ``theta`` Function)."""
@@ -109,5 +127,9 @@ class GranularEnergyStep:
         assemble_vector(self.b, self.L)
         self.b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
         self.ksp.solve(self.b, self.theta.vector)
+        theta = self.theta.x.array
+        cap = theta_cap(np.maximum(self._alpha_values(), 0.0), np.minimum)
+        self.capped_cells = int(np.count_nonzero(theta > cap))
+        np.minimum(theta, cap, out=theta)
         self.theta.x.scatter_forward()
         return self.theta

@@ -17,11 +17,11 @@ from coupling.drag import DRAG_LAWS
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
-GAS_ADVECTION = ("upwind-viscosity", "supg")
-"""Stabilisation of the gas advection (tfm.coupled_forms): an isotropic artificial viscosity
-alpha_g rho_g UPWIND_VISCOSITY |u| h, or streamline-upwind Petrov-Galerkin (consistent, along the
-streamlines only)."""
 """Velocity-pressure pairs of the coupled solver and their velocity degree (the pressure is P1)."""
+ADVECTION = ("upwind-viscosity", "supg")
+"""Stabilisation of a phase's momentum advection (tfm.coupled_forms): an isotropic artificial viscosity
+alpha rho UPWIND_VISCOSITY |u| h (inconsistent: it stays when the mesh is refined only as h), or
+streamline-upwind Petrov-Galerkin (consistent: the strong residual tested along the streamlines)."""
 
 
 class TFMParameterError(ValueError):
@@ -62,6 +62,13 @@ def _restitution(obj, *names):
         value = getattr(obj, name)
         if not (_number(value) and 0 < value <= 1):
             _fail(obj, name, "must lie in (0, 1]", value)
+
+
+def _angle(obj, *names):
+    for name in names:
+        value = getattr(obj, name)
+        if not (_number(value) and 0 < value < 90):
+            _fail(obj, name, "must lie in (0, 90) degrees", value)
 
 
 def _choice(obj, name, allowed):
@@ -120,24 +127,46 @@ class FrictionalViscositySchaeffer:
     effect = "frictional-viscosity-schaeffer"
 
     def __post_init__(self):
-        value = self.angle_of_internal_friction
-        if not (_number(value) and 0 < value < 90):
-            _fail(self, "angle_of_internal_friction", "must lie in (0, 90) degrees", value)
+        _angle(self, "angle_of_internal_friction")
         _in_open_unit(self, "friction_packing_limit")
 
 
 @dataclass(frozen=True)
+class FrictionalViscositySrivastavaSundaresan(FrictionalViscositySchaeffer):
+    """Effect frictional-viscosity-srivastava-sundaresan (Srivastava & Sundaresan 2003): as Schaeffer's,
+    with the fluctuations Theta/d^2 beside the strain rate."""
+    effect = "frictional-viscosity-srivastava-sundaresan"
+
+
+@dataclass(frozen=True)
 class FrictionalPressureJohnsonJackson:
-    """Effect frictional-pressure: p_fr = Fr (a - a_fr)^n / (a_max - a)^p; Fr (Pa), n, p (-)."""
+    """Effect frictional-pressure: p_fr = Fr (a - a_fr)^n / max(a_max - a, gap_floor)^p; Fr (Pa), n, p,
+    gap_floor (-)."""
     friction_packing_limit: float = 0.5
     Fr: float = 0.05
     n: float = 2.0
     p: float = 5.0
+    gap_floor: float = 0.05
     effect = "frictional-pressure"
 
     def __post_init__(self):
-        _in_open_unit(self, "friction_packing_limit")
+        _in_open_unit(self, "friction_packing_limit", "gap_floor")
         _positive(self, "Fr", "n", "p")
+
+
+@dataclass(frozen=True)
+class FrictionalPressureKTGF:
+    """Effect frictional-pressure-ktgf (Fluent's based-ktgf): the kinetic-theory solids pressure above
+    friction_packing_limit (-)."""
+    friction_packing_limit: float = 0.5
+    effect = "frictional-pressure-ktgf"
+
+    def __post_init__(self):
+        _in_open_unit(self, "friction_packing_limit")
+
+
+FrictionalPressure = Union[FrictionalPressureJohnsonJackson, FrictionalPressureKTGF]
+FrictionalViscosity = Union[FrictionalViscositySchaeffer, FrictionalViscositySrivastavaSundaresan]
 
 
 @dataclass(frozen=True)
@@ -152,10 +181,8 @@ class Closures:
     solids_pressure: str = "solids-pressure-lun"
     granular_viscosity: str = "viscosity-syamlal-obrien"
     bulk_viscosity: Optional[str] = "bulk-viscosity-lun"
-    frictional_viscosity: Optional[FrictionalViscositySchaeffer] = field(
-        default_factory=FrictionalViscositySchaeffer)
-    frictional_pressure: Optional[FrictionalPressureJohnsonJackson] = field(
-        default_factory=FrictionalPressureJohnsonJackson)
+    frictional_viscosity: Optional[FrictionalViscosity] = field(default_factory=FrictionalViscositySchaeffer)
+    frictional_pressure: Optional[FrictionalPressure] = field(default_factory=FrictionalPressureKTGF)
 
     def __post_init__(self):
         _choice(self, "drag", set(DRAG_LAWS))
@@ -166,8 +193,14 @@ class Closures:
         if not isinstance(self.granular_temperature, (GranularTemperaturePDE, GranularTemperatureAlgebraic)):
             _fail(self, "granular_temperature", "must be GranularTemperaturePDE or GranularTemperatureAlgebraic",
                   self.granular_temperature)
+        if self.frictional_viscosity is not None and not isinstance(
+                self.frictional_viscosity, (FrictionalViscositySchaeffer, FrictionalViscositySrivastavaSundaresan)):
+            _fail(self, "frictional_viscosity", "must be a frictional viscosity of tfm.params", self.frictional_viscosity)
+        if self.frictional_pressure is not None and not isinstance(
+                self.frictional_pressure, (FrictionalPressureJohnsonJackson, FrictionalPressureKTGF)):
+            _fail(self, "frictional_pressure", "must be a frictional pressure of tfm.params", self.frictional_pressure)
         if self.frictional_viscosity is not None and self.frictional_pressure is None:
-            _fail(self, "frictional_viscosity", "needs a frictional_pressure (Schaeffer scales with it)",
+            _fail(self, "frictional_viscosity", "needs a frictional_pressure (the viscosity scales with it)",
                   self.frictional_viscosity)
         if self.frictional_viscosity is not None and self.frictional_pressure is not None:
             a, b = (self.frictional_viscosity.friction_packing_limit,
@@ -252,8 +285,14 @@ class TFMParams:
     element: str = "P2-P1"
     """Velocity-pressure pair: 'P2-P1' (Taylor-Hood) or 'P1-P1' (equal order with the pressure
     stabilisation of tfm.pressure_stabilisation; about 5x cheaper per step)."""
-    gas_advection: str = "upwind-viscosity"
-    """Stabilisation of the gas advection, one of GAS_ADVECTION (tfm.coupled_forms)."""
+    gas_advection: str = "supg"
+    """Stabilisation of the gas advection, one of ADVECTION (tfm.coupled_forms)."""
+    solids_advection: str = "upwind-viscosity"
+    """Stabilisation of the solids advection, one of ADVECTION (tfm.coupled_forms). 'supg' alone lets the
+    dilute solids in the jet and above the bed develop grid-scale velocities (docs/tfm.md)."""
+    front_back_gap: Optional[float] = None
+    """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
+    When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
 
     def __post_init__(self):
         for name, kind in (("particles", Particles), ("gas", Gas), ("closures", Closures),
@@ -265,7 +304,10 @@ class TFMParams:
         _non_negative(self, "gravity")
         _positive(self, "bed_height")
         _choice(self, "element", ELEMENTS)
-        _choice(self, "gas_advection", GAS_ADVECTION)
+        _choice(self, "gas_advection", ADVECTION)
+        _choice(self, "solids_advection", ADVECTION)
+        if self.front_back_gap is not None:
+            _positive(self, "front_back_gap")
         value = self.initial_alpha_s
         if not (_number(value) and 0 <= value <= self.particles.alpha_max):
             _fail(self, "initial_alpha_s", f"must lie in [0, alpha_max = {self.particles.alpha_max}]", value)

@@ -12,7 +12,7 @@ smallest and largest alpha_s and the smallest Theta of the accepted state, plus 
 ``extra_series`` {name: f(solver)} the caller measures.
 
 Averaged fields over the steps ending in (average_from, average_to], step-length weighted:
-alpha_s and Theta on DG0 (one value per cell), u_s, u_g (vector) and p on CG1 (dofs of a CG1
+alpha_s, Theta and the viscosities of VISCOSITY_FIELDS on DG0 (one value per cell), u_s, u_g (vector) and p on CG1 (dofs of a CG1
 space), and the phase-weighted (Favre) averages <alpha_s u_s>/<alpha_s>, <alpha_s Theta>/<alpha_s>
 on DG0 (cell midpoints; NaN where <alpha_s> < FAVRE_ALPHA_MIN, i.e. no solids ever came), the
 averages a particle method's mass-weighted bins compare with. ``cell_centres`` and
@@ -50,6 +50,9 @@ __all__ = ["FAVRE_ALPHA_MIN", "SERIES", "TFMResult", "cell_centres", "checkpoint
 FAVRE_ALPHA_MIN = 1e-6
 """Time-averaged solids fraction below which a cell has no Favre solids velocity or Theta (NaN): only
 the virtual particles of the momentum floor (tfm.coupled_forms.ALPHA_FLOOR) were ever there."""
+
+VISCOSITY_FIELDS = ("solids_viscosity_kinetic", "solids_viscosity_artificial", "gas_viscosity_artificial")
+"""Averaged DG0 viscosities (Pa s) of TFMSolver.viscosity_expressions: physics beside numerics."""
 
 SERIES = ("t", "dt", "pressure_drop", "bed_height", "solids_kinetic_energy", "newton_iterations", "cuts",
           "solids_volume", "solids_outflow", "alpha_s_min", "alpha_s_max", "theta_min")
@@ -104,6 +107,10 @@ class _Diagnostics:
         self.cg1 = {"u_g": fem.Function(self.V1), "u_s": fem.Function(self.V1), "p": fem.Function(self.Q1)}
         self.flux_expr = fem.Expression(alpha_s * u_s, self.V0.element.interpolation_points())
         self.flux = fem.Function(self.V0)
+        Q0 = solver.theta.function_space
+        self.viscosity_exprs = {k: fem.Expression(e, Q0.element.interpolation_points())
+                                for k, e in solver.viscosity_expressions().items()}
+        self.viscosity = fem.Function(Q0)
         self.comm = mesh.comm
 
     def _sum(self, form):
@@ -136,6 +143,9 @@ class _Diagnostics:
             out[name] = self.cg1[name].x.array.copy()
         self.flux.interpolate(self.flux_expr)
         out["alpha_s_u_s"] = self.flux.x.array.copy()
+        for name, expr in self.viscosity_exprs.items():
+            self.viscosity.interpolate(expr)
+            out[name] = self.viscosity.x.array.copy()
         return out
 
     def node_coordinates(self):
@@ -267,7 +277,7 @@ def run_tfm(bundle, params, end_time, on_step=None, checkpoint=None, checkpoint_
     save()
     averages = {k: v / run.weight for k, v in run.sums.items()} if run.sums else {}
     favre = _favre(averages)
-    plain = {k: v for k, v in averages.items() if k in ("alpha_s", "theta", "u_s", "u_g", "p")}
+    plain = {k: v for k, v in averages.items() if k in ("alpha_s", "theta", "u_s", "u_g", "p") + VISCOSITY_FIELDS}
     owned = {"cell": solver.mesh.topology.index_map(solver.mesh.topology.dim).size_local,
              "node": diag.Q1.dofmap.index_map.size_local}
     return TFMResult({k: np.asarray(v) for k, v in run.series.items()}, plain, cell_centres(solver.mesh),

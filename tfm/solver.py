@@ -22,7 +22,7 @@ REFACTOR_AFTER iterations or stopped short of KRYLOV_RTOL (its correction is sti
 search judges it). A step that fails with old factorisations is retried once at the same dt with a
 new factorisation at every Newton iterate (the scheme without reuse) before dt is cut. A step is
 rejected and retried from the saved state with dt/2 when Newton fails (or the factorisation), when a
-field is not finite, or when 0 <= alpha_s <= alpha_max breaks by more than BOUND_TOL; dt grows back
+field is not finite, or when alpha_s < -BOUND_TOL or alpha_s > alpha_max + OVERPACK_TOL; dt grows back
 (x2 after GROW_AFTER accepted steps) up to params.time.dt. Below params.time.dt_min the solver
 raises TFMStepError and keeps the last accepted state: unconverged fields are never returned.
 
@@ -54,12 +54,20 @@ from tfm.closures.algebraic_temperature import algebraic_granular_temperature
 from tfm.closures.johnson_jackson_wall import wall_shear_coefficient
 from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.strain_rate import strain_rate
-from tfm.coupled_forms import coupled_residual, exchange_coefficient, momentum_fraction
+from tfm.closures.granular_viscosity import VISCOSITIES
+from tfm.coupled_forms import artificial_viscosities, coupled_residual, exchange_coefficient, momentum_fraction
+from tfm.front_back_walls import gas_sink_coefficient, solids_sink_coefficient
 from tfm.granular_energy_step import GranularEnergyStep
+from tfm.theta_bounds import theta_cap
 from tfm.params import ELEMENTS, GranularTemperaturePDE, TFMParams, WallJohnsonJackson, WallNoSlip
 
 BOUND_TOL = 1e-10
-"""A step whose alpha_s leaves [0, alpha_max] by more than this is rejected (dt cut)."""
+"""A step whose alpha_s falls below 0 by more than this is rejected (dt cut)."""
+
+OVERPACK_TOL = 1e-3
+"""A step whose alpha_s exceeds alpha_max by more than this is rejected (dt cut). The packing limit is
+held by the soft bound of tfm.closures.frictional_stress.packing_pressure (1e5 Pa at this excess, the
+weight of a glass bed 7 m deep), so this is a safeguard, not what holds the bed."""
 
 GROW_AFTER = 5
 """Accepted steps in a row after which a cut dt is doubled again (up to params.time.dt)."""
@@ -68,21 +76,8 @@ WALL_PENALTY = 1e4
 """Normal-velocity penalty of the slip walls, in units of the solids inertia rho_s h/dt per area."""
 
 
-THETA_MAX = 1.0
-"""Upper bound of Theta (m2/s2), a fluctuation speed sqrt(3 Theta) of 1.7 m/s, above spouted-bed values
-(below 1 m2/s2, seed 001 Fig. 13); the closed form diverges as alpha_s -> 0 under shear of the
-virtual particles. With 10 m2/s2 the kinetic pressure of dilute cells at the cap (Theta/h per unit
-solids mass, 250 m/s2 at h = 5 mm) lifted the top of a packed bed into the freeboard."""
-
 THETA_ALPHA_MIN = 1e-4
 """Theta = 0 in cells with less solids than this (no particles to fluctuate)."""
-
-THETA_DILUTE_ALPHA = 0.1
-"""Below this solids fraction the cap on Theta falls as THETA_MAX (alpha_s/THETA_DILUTE_ALPHA)^2. The
-algebraic balance has no dissipation left as alpha_s -> 0 (gamma ~ alpha_s^2) while the production
-by shear stays ~ alpha_s, so the grid-scale shear between a bed surface and the virtual particles
-above it gave Theta = 0.3-10 m2/s2 at alpha_s = 1e-3..1e-2, whose kinetic pressure (Theta/h per
-unit solids mass, 60-2000 m/s2) blew those cells away (|u_s| 1-6 m/s above a packed bed)."""
 
 INITIAL_THETA = 1e-4
 """Theta (m2/s2) of the patched bed when Theta is transported: Theta = 0 is a fixed point of the
@@ -247,7 +242,8 @@ class TFMSolver:
                                     params.closures,
                                     ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
                                     ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1,
-                                    gas_advection=params.gas_advection) + self._wall_terms(ds)
+                                    gas_advection=params.gas_advection, solids_advection=params.solids_advection,
+                                    front_back=self._front_back_coefficients()) + self._wall_terms(ds)
         self._refactor = True
         self._stale_used = False
         self._always_refactor = False
@@ -258,7 +254,8 @@ class TFMSolver:
         if self.transported_theta:
             self.granular_energy = GranularEnergyStep(self.w, self.w_n, self.theta, self.c, params.closures,
                                               params.closures.granular_temperature, params.solids_wall, ds,
-                                              ufl.dx(metadata={"quadrature_degree": 2 * self.velocity_degree}))
+                                              ufl.dx(metadata={"quadrature_degree": 2 * self.velocity_degree}),
+                                              front_back_gap=params.front_back_gap)
         else:
             self._theta_expr = fem.Expression(self._algebraic_theta(),
                                               self.theta.function_space.element.interpolation_points())
@@ -328,6 +325,23 @@ class TFMSolver:
             form += c_w * ufl.dot(tangential, v_s) * ds(tags.WALL)
         return form
 
+    def _front_back_coefficients(self):
+        """(k_g, k_s) of tfm.front_back_walls at the old state, or None without front and back walls.
+        k_s is None unless the solids wall is Johnson-Jackson (the depth-averaged form of a no-slip or
+        free-slip wall is not defined: the former has no slip to average, the latter no shear)."""
+        gap = self.params.front_back_gap
+        if gap is None:
+            return None
+        c = self.c
+        _, _, _, alpha_sn = ufl.split(self.w_n)
+        k_g = gas_sink_coefficient(1.0 - alpha_sn, c.mu_g, gap)
+        wall = self.params.solids_wall
+        if not isinstance(wall, WallJohnsonJackson):
+            return k_g, None
+        a = momentum_fraction(alpha_sn)
+        g0 = radial_distribution_lun(a, c.alpha_max)
+        return k_g, solids_sink_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, wall.specularity, gap)
+
     def _make_snes(self, rtol, atol, max_it):
         snes = PETSc.SNES().create(self.mesh.comm)
         b = create_vector(self._problem.L)
@@ -385,9 +399,24 @@ class TFMSolver:
             g0 = radial_distribution_lun(a, c.alpha_max)
             beta = exchange_coefficient(self.params.closures, c, alpha_s, u_g, u_s)
         theta = algebraic_granular_temperature(a, c.rho_s, c.d, c.e, g0, strain_rate(u_s), beta)
-        cap = THETA_MAX * ufl.min_value(alpha_s / THETA_DILUTE_ALPHA, 1.0) ** 2
+        cap = theta_cap(alpha_s, ufl.min_value)
         theta = ufl.conditional(ufl.gt(alpha_s, THETA_ALPHA_MIN), ufl.min_value(theta, cap), 0.0)
         return theta + THETA_FLOOR if implicit else theta
+
+    def viscosity_expressions(self):
+        """UFL of the accepted state: the kinetic-collisional solids viscosity and the isotropic
+        artificial viscosities of both phases (tfm.coupled_forms.artificial_viscosities), in Pa s."""
+        u_g, u_s, _, alpha_s = ufl.split(self.w_n)
+        c, cl = self.c, self.params.closures
+        a = momentum_fraction(alpha_s)
+        g0 = radial_distribution_lun(a, c.alpha_max)
+        kinetic = VISCOSITIES[cl.granular_viscosity](a, c.rho_s, c.d, ufl.max_value(self.theta, 0.0), c.e, g0)
+        art = artificial_viscosities(cl, alpha_s, u_g, u_s, ufl.CellDiameter(self.mesh), c.rho_g, c.rho_s,
+                                     self.params.gas_advection, self.params.solids_advection)
+        out = {"solids_viscosity_kinetic": kinetic, "solids_viscosity_artificial": art["solids"]}
+        if "gas" in art:
+            out["gas_viscosity_artificial"] = art["gas"]
+        return out
 
     # ---- state ------------------------------------------------------------------------------
     def sub_function(self, index, which="current"):
@@ -483,7 +512,7 @@ class TFMSolver:
         lo = comm.allreduce(float(a.min()), op=MPI.MIN)
         hi = comm.allreduce(float(a.max()), op=MPI.MAX)
         a_max = self.params.particles.alpha_max
-        if lo < -BOUND_TOL or hi > a_max + BOUND_TOL:
+        if lo < -BOUND_TOL or hi > a_max + OVERPACK_TOL:
             return f"alpha_s in [{lo:.3e}, {hi:.12f}] outside [0, {a_max}]"
         return None
 

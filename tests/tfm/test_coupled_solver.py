@@ -75,7 +75,8 @@ def test_run_series_averages_and_restart(tmp_path):
     assert len(result.series["pressure_drop"]) == len(result.series["t"]) >= 3
     assert np.all(np.isfinite(result.series["pressure_drop"]))
     assert result.series["bed_height"][-1] == pytest.approx(0.03, rel=0.05)
-    assert set(result.averages) == {"alpha_s", "theta", "u_s", "u_g", "p"}
+    assert set(result.averages) == {"alpha_s", "theta", "u_s", "u_g", "p", "solids_viscosity_kinetic",
+                                    "solids_viscosity_artificial"}   # no gas artificial viscosity with SUPG
     assert result.averages["alpha_s"].shape == (len(result.cell_centres),)
     grid = sample_on_grid(result.cell_centres, result.averages["alpha_s"], np.linspace(-0.009, 0.009, 5),
                           np.linspace(0.001, 0.059, 7))
