@@ -9,13 +9,15 @@ closure), mutants are made that
   text   one coefficient changed: a text replacement inside the function (halved, or its sign flipped),
 each applied alone to a copy of the repository in a temporary directory (by default `git archive
 HEAD`: the committed state; the files in the repository are never touched). The test files TESTS
-are run on the copy with `pytest -x -q`; a mutant is killed when they fail, survived when they
-pass. The script prints the table (mutant, change, result, first failing test) and exits 1 if any
-mutant survived, 2 if the unmutated copy already fails or a mutant cannot be applied.
+are run on the copy with `pytest -x -q` (--all: without -x); a mutant is killed when they fail,
+survived when they pass. The script prints the table (mutant, change, result, first failing test)
+and exits 1 if any mutant survived, 2 if the unmutated copy already fails or a mutant cannot be
+applied. Each run is niced and single-threaded (NUMBA_NUM_THREADS = OMP_NUM_THREADS = 1).
 
-    scripts/mutate_closures.py                  # every mutant (about 45 runs of the test file)
+    scripts/mutate_closures.py                  # every mutant (49 runs of the test file, about 8 min)
     scripts/mutate_closures.py --list           # the mutants, without running them
     scripts/mutate_closures.py --only wall      # mutants whose name contains "wall"
+    scripts/mutate_closures.py --all            # every failing test of each mutant, not only the first
     scripts/mutate_closures.py --source worktree --overlay tests/tfm/test_closure_physics.py
 
 To add a closure, append a Target below: the file, the function ("name" or "Class.method") and,
@@ -52,6 +54,7 @@ class Target:
     coefficients: tuple = ()
     optional: bool = False
     note: str = ""
+    label: str = ""
 
 
 TARGETS = [
@@ -73,10 +76,18 @@ TARGETS = [
            coefficients=(("16.0 / (15.0 * math.pi)", "8.0 / (15.0 * math.pi)", "collisional term halved"),
                          ("2.4 * eta", "1.2 * eta", "coefficient 12/5 halved"))),
     Target("tfm/granular_energy_step.py", "GranularEnergyStep.__init__", returns=False,
+           label="energy_step_exchange",
            coefficients=(("3.0 * beta", "1.5 * beta", "exchange 3 beta Theta halved"),
                          ("3.0 * beta", "-3.0 * beta", "exchange 3 beta Theta sign flipped")),
            note="granular_energy.interphase_exchange is not called by the solver: the step writes 3 beta Theta itself"),
     Target("tfm/closures/johnson_jackson_wall.py", "wall_shear_coefficient", zero=True),
+    Target("tfm/front_back_walls.py", "solids_sink_coefficient", optional=True,
+           note="the Johnson-Jackson shear of the front and back walls in the solids momentum"),
+    Target("tfm/granular_energy_step.py", "GranularEnergyStep.__init__", returns=False, optional=True,
+           label="energy_step_front_back",
+           coefficients=(("2.0 / front_back_gap", "1.0 / front_back_gap", "front/back wall flux halved"),
+                         ("2.0 / front_back_gap", "-2.0 / front_back_gap", "front/back wall flux sign flipped")),
+           note="the Johnson-Jackson wall flux of the front and back walls in the energy step"),
     Target("tfm/closures/johnson_jackson_wall.py", "wall_energy_flux", zero=True,
            coefficients=(("(1.0 - e_wall ** 2)", "0.5 * (1.0 - e_wall ** 2)", "wall dissipation halved"),)),
     Target("tfm/closures/frictional_stress.py", "frictional_viscosity_schaeffer", zero=True,
@@ -146,7 +157,8 @@ def _function_span(source, qualified):
     if node is None:
         raise NotApplicable(f"no function {qualified}")
     starts = _offsets(source)
-    return node, starts[node.lineno - 1], starts[node.end_lineno - 1] + len(source.splitlines(True)[node.end_lineno - 1])
+    last = node.end_lineno - 1
+    return node, starts[node.lineno - 1], starts[last] + len(source.splitlines(True)[last])
 
 
 def _wrap_returns(prefix, suffix, qualified):
@@ -178,13 +190,13 @@ def mutants(root):
     """The mutants of TARGETS for the sources under ``root`` (optional targets absent there skipped)."""
     out, skipped = [], []
     for t in TARGETS:
-        text = (root / t.path).read_text()
-        if _function_node(ast.parse(text), t.function) is None:
+        file = root / t.path
+        if not file.exists() or _function_node(ast.parse(file.read_text()), t.function) is None:
             if t.optional:
                 skipped.append(t)
                 continue
             raise NotApplicable(f"{t.path}: no function {t.function}")
-        short = t.function.split(".")[-1].strip("_") if "." not in t.function else t.function.replace(".__init__", "")
+        short = t.label or t.function
         kinds = []
         if t.returns:
             kinds += [("half", "returned value halved", _wrap_returns("0.5 * ", "", t.function)),
@@ -225,21 +237,33 @@ def _environment(copy):
     return env
 
 
-def run_tests(copy, python, tests, timeout):
-    """(return code, first failing test or '', seconds) of pytest -x -q on the copy."""
+def _grouped(failed):
+    """Failing test ids grouped by test function: 'test_a[0.3, 0.55]; test_b'."""
+    groups = {}
+    for test in failed:
+        name, _, param = test.partition("[")
+        groups.setdefault(name, []).append(param.rstrip("]"))
+    return "; ".join(name + (f"[{', '.join(p for p in params if p)}]" if any(params) else "")
+                     for name, params in groups.items())
+
+
+def run_tests(copy, python, tests, timeout, stop_first=True):
+    """(return code, failing tests ('' if none), seconds) of pytest -q on the copy: with -x (the
+    first failing test) unless ``stop_first`` is False (every failing test)."""
     start = time.time()
     try:
-        proc = subprocess.run([python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-rfE", *tests],
+        proc = subprocess.run([python, "-m", "pytest", *(["-x"] if stop_first else []), "-q", "-p",
+                               "no:cacheprovider", "-rfE", *tests],
                               cwd=copy, env=_environment(copy), capture_output=True, text=True, timeout=timeout,
                               preexec_fn=lambda: os.nice(10))
     except subprocess.TimeoutExpired:
         return -1, f"(timeout after {timeout} s)", time.time() - start
-    failed = re.findall(r"^(?:FAILED|ERROR) (\S+)", proc.stdout, flags=re.M)
-    first = failed[0] if failed else ""
-    if proc.returncode not in (0, 1) and not first:
+    failed = [t.split("::", 1)[-1] for t in re.findall(r"^(?:FAILED|ERROR) (\S+)", proc.stdout, flags=re.M)]
+    found = _grouped(failed)
+    if proc.returncode not in (0, 1) and not found:
         tail = (proc.stdout + proc.stderr).strip().splitlines()[-1:] or [""]
-        first = f"(pytest exit {proc.returncode}: {tail[0][:100]})"
-    return proc.returncode, first.split("::", 1)[-1], time.time() - start
+        found = f"(pytest exit {proc.returncode}: {tail[0][:100]})"
+    return proc.returncode, found, time.time() - start
 
 
 def main(argv=None):
@@ -249,6 +273,8 @@ def main(argv=None):
     parser.add_argument("--overlay", nargs="*", default=[], help="working-tree files copied over the source")
     parser.add_argument("--only", default=None, help="run only mutants whose name contains this")
     parser.add_argument("--list", action="store_true", help="list the mutants and exit")
+    parser.add_argument("--all", action="store_true",
+                        help="run each mutant's whole test file (no -x) and report every failing test")
     parser.add_argument("--tests", nargs="*", default=TESTS, help=f"test files (default {' '.join(TESTS)})")
     parser.add_argument("--python", default=str(REPO / ".venv" / "bin" / "python"))
     parser.add_argument("--timeout", type=float, default=1200.0, help="seconds per test run")
@@ -290,7 +316,7 @@ def main(argv=None):
             original = path.read_text()
             path.write_text(m.apply(original))
             try:
-                rc, first, seconds = run_tests(copy, args.python, args.tests, args.timeout)
+                rc, first, seconds = run_tests(copy, args.python, args.tests, args.timeout, not args.all)
             finally:
                 path.write_text(original)
             result = "survived" if rc == 0 else "killed"
@@ -298,7 +324,7 @@ def main(argv=None):
             print(f"[{i}/{len(found)}] {m.name}: {result} {first} ({seconds:.0f} s)", flush=True)
 
     print()
-    print("| mutant | file | change | result | first failing test |")
+    print(f"| mutant | file | change | result | {'failing tests' if args.all else 'first failing test'} |")
     print("|---|---|---|---|---|")
     for m, result, first, _ in rows:
         print(f"| {m.name} | {m.path} | {m.what} | {result} | {first} |")

@@ -19,8 +19,10 @@ and decay rates computed here (scipy brentq, the linear conduction mode):
       + 16/(15 pi)(41 - 33 eta) eta alpha_s g0], eta = (1 + e)/2        Syamlal, Rogers & O'Brien 1993
   tau_w = -c_w u_slip, c_w = pi sqrt(3) phi' alpha_s rho_s g0 sqrt(Theta)/(6 alpha_max),
   q_w = c_w |u_slip|^2 - sqrt(3) pi (1 - e_w^2) alpha_s rho_s g0 Theta^(3/2)/(4 alpha_max)
-                                                          Johnson & Jackson 1987 (MFIX/Fluent form)
+                                                          Johnson & Jackson 1987 (MFIX/Fluent form),
+      and over the depth D of the slot 2 c_w/D and 2 q_w/D per volume (front and back walls)
   p_fr = Fr (alpha_s - alpha_fr)^n/(alpha_max - alpha_s)^p, Fr 0.05 Pa, n 2, p 5   Johnson & Jackson 1987
+       or p_fr = p_s above alpha_fr (Fluent's based-ktgf, the scene's; seed 001 Table 2)
   mu_fr = p_fr sin(phi)/(2 sqrt(I_2D)), I_2D = 1/2 (D:D - (tr D)^2/3)       Schaeffer 1987
   beta = phi_gs beta_Wen-Yu + (1 - phi_gs) beta_Ergun, phi_gs = arctan(262.5 (0.2 - alpha_s))/pi + 1/2
                                                                              Gidaspow 1994
@@ -28,7 +30,8 @@ with the granular energy balance of Lun et al. (1984) and the MFIX guide (seed 0
   3/2 alpha_s rho_s DTheta/Dt = -p_s tr D + 2 mu_s D:D + (lambda_s - 2/3 mu_s)(tr D)^2
                                 + div(k grad Theta) - gamma - 3 beta Theta.
 
-The set-ups make the discrete answer equal the continuous one, so the tolerances are round-off:
+The set-ups make the discrete answer equal the continuous one, so the tolerances are round-off
+(1e-9, 1e-10), except 2e-4 on the conduction rate (the flux's cell diameter is 5e-5 off there):
 - a strip one cell high (triangles whose facets all span the whole height) with a velocity linear in
   y - H/2: every facet carries zero net flux, so a uniform Theta is the exact discrete solution and
   the steady Theta of the step is the root of the local balance (no transport, no conduction);
@@ -69,6 +72,7 @@ RHO_S, D_P, E_SS, ALPHA_MAX = 2380.0, 2.03e-3, 0.9, 0.65          # seed 001 Tab
 RHO_G, MU_G = 1.225, 1.7894e-5                                     # air
 SPECULARITY, E_WALL = 0.4, 0.9                                     # seed 001 section 3.5; e_w default
 ALPHA_FR, PHI_DEG, FR, N_FR, P_FR = 0.5, 28.5, 0.05, 2.0, 5.0      # seed 001 Table 2; Johnson & Jackson 1987
+DEPTH = 0.015                                                      # slot depth, seed 001 section 3.1
 SIDE = 99
 """Facet tag of the strip's sides: none of meshes.tags, so the solver puts no condition there."""
 
@@ -182,13 +186,15 @@ def quad_strip(length, nx, aspect):
     return SimpleNamespace(mesh=m, facet_tags=mesh.meshtags(m, 1, facets, np.full(len(facets), tags.WALL, np.int32)))
 
 
-def make_solver(bundle, wall, granular_temperature=None, particles=None, gas=None):
-    """A P1-P1 TFMSolver with the scene's closures (its transported Theta unless given) and this wall."""
+def make_solver(bundle, wall, granular_temperature=None, particles=None, gas=None, front_back_gap=None):
+    """A P1-P1 TFMSolver with the scene's closures (its transported Theta unless given) and this wall;
+    no front and back walls unless their gap is given."""
     closures = SCENE.closures
     if granular_temperature is not None:
         closures = dataclasses.replace(closures, granular_temperature=granular_temperature)
     params = TFMParams(particles=particles or SCENE.particles, gas=gas or SCENE.gas, closures=closures,
-                       solids_wall=wall, element="P1-P1", initial_alpha_s=0.3, bed_height=1.0)
+                       solids_wall=wall, element="P1-P1", initial_alpha_s=0.3, bed_height=1.0,
+                       front_back_gap=front_back_gap)
     return TFMSolver(bundle.mesh, bundle.facet_tags, params)
 
 
@@ -234,6 +240,12 @@ def shear_strip():
 def jj_strip():
     bundle = strip()
     return bundle, make_solver(bundle, SCENE.solids_wall)
+
+
+@pytest.fixture(scope="module")
+def front_back_strip():
+    bundle = strip()
+    return bundle, make_solver(bundle, SCENE.solids_wall, front_back_gap=SCENE.front_back_gap)
 
 
 def linear_flow(height, shear, compression=0.0, gas_slip=0.0):
@@ -286,6 +298,7 @@ def test_the_closures_here_are_those_of_the_shipped_scene():
     assert SCENE.solids_wall == WallJohnsonJackson(specularity=SPECULARITY, restitution_wall=E_WALL)
     assert SCENE.particles == Particles(d=D_P, rho_s=RHO_S, e_ss=E_SS, alpha_max=ALPHA_MAX)
     assert SCENE.gas == Gas(rho_g=RHO_G, mu_g=MU_G)
+    assert SCENE.front_back_gap == DEPTH
 
 
 # ----------------------------------------------------------------------------- granular energy step
@@ -356,6 +369,34 @@ def test_johnson_jackson_walls_heat_and_cool_the_strip(jj_strip):
     expected, no_walls = positive_root(balance), positive_root(bulk)
     print(f"\nTheta {theta.mean():.10e}, root {expected:.10e} (without the walls {no_walls:.4e})")
     assert abs(expected / no_walls - 1.0) > 0.05  # the walls matter here
+    assert np.ptp(theta) <= 1e-12 * expected
+    assert theta.mean() == pytest.approx(expected, rel=1e-9)
+
+
+def test_front_and_back_walls_heat_and_cool_the_slot(front_back_strip):
+    """The Johnson-Jackson walls case with the scene's front and back walls, D = 15 mm apart
+    (tfm.front_back_walls): averaged over the depth they add 2/D q_w per volume, with the whole in-plane
+    velocity slipping past them; over each cell of the strip the mean of |u_s|^2 = gamma_dot^2 (y - H/2)^2
+    is gamma_dot^2 H^2/12 (either triangle). The steady uniform Theta is the root of
+    bulk + (2/H) q_w(gamma_dot^2 H^2/4) + (2/D) q_w(gamma_dot^2 H^2/12) = 0 (Johnson & Jackson 1987)."""
+    bundle, solver = front_back_strip
+    height, shear, a = bundle.height, 20.0, 0.3
+    u_s, _ = linear_flow(height, shear)
+    set_state(solver, a, u_s)
+    theta = steady_theta(solver)
+    bulk = energy_balance(a, shear)
+
+    def wall_flux(t, slip_sq):
+        return wall_shear_jj(a, t) * slip_sq - wall_dissipation_jj(a, t)
+
+    def balance(t):
+        return (bulk(t) + 2.0 / height * wall_flux(t, (shear * height / 2) ** 2)
+                + 2.0 / DEPTH * wall_flux(t, shear ** 2 * height ** 2 / 12.0))
+
+    expected = positive_root(balance)
+    in_plane_only = positive_root(lambda t: bulk(t) + 2.0 / height * wall_flux(t, (shear * height / 2) ** 2))
+    print(f"\nTheta {theta.mean():.10e}, root {expected:.10e} (without front and back walls {in_plane_only:.4e})")
+    assert abs(expected / in_plane_only - 1.0) > 0.05  # the front and back walls matter here
     assert np.ptp(theta) <= 1e-12 * expected
     assert theta.mean() == pytest.approx(expected, rel=1e-9)
 
@@ -522,4 +563,19 @@ def test_johnson_jackson_wall_shear_of_the_momentum_balance(jj_strip, alpha_s, t
     got = vector.dot(direction.vector)
     expected = wall_shear_jj(alpha_s, theta) * speed * 2.0 * bundle.width
     print(f"\nalpha_s {alpha_s}: wall force {got:.10e} N/m, expected {expected:.10e}")
+    assert got == pytest.approx(expected, rel=1e-10)
+
+
+@pytest.mark.parametrize("alpha_s, theta", [(0.3, 0.01), (0.55, 1e-3)])
+def test_front_and_back_walls_of_the_momentum_balance(front_back_strip, alpha_s, theta):
+    """The solids sink of the front and back walls the solver's residual takes
+    (TFMSolver._front_back_coefficients, f_s = -k_s u_s): k_s = 2 c_w/D, the Johnson-Jackson (1987)
+    shear of both walls over the scene's depth D = 15 mm."""
+    bundle, solver = front_back_strip
+    set_state(solver, alpha_s, lambda x: (0.5 + 0.0 * x[0], 0.0 * x[0]))
+    _uniform_theta(solver, theta)
+    k_s = solver._front_back_coefficients()[1]
+    got = integral(k_s, bundle.mesh) / (bundle.width * bundle.height)
+    expected = 2.0 * wall_shear_jj(alpha_s, theta) / DEPTH
+    print(f"\nalpha_s {alpha_s}: k_s {got:.10e} kg/m3/s, expected {expected:.10e}")
     assert got == pytest.approx(expected, rel=1e-10)
