@@ -50,6 +50,7 @@ from petsc4py import PETSc
 
 from coupling.fast_assembly import FastMatrix, supported as fast_assembly_supported
 from meshes import tags
+from tfm.block_convergence import BlockConvergence
 from tfm.closures.algebraic_temperature import algebraic_granular_temperature
 from tfm.closures.johnson_jackson_wall import wall_shear_coefficient
 from tfm.closures.radial_distribution import radial_distribution_lun
@@ -96,6 +97,10 @@ def quadrature_degree(velocity_degree):
     """Cell quadrature of the coupled residual: 2k for P_k velocities (exact for their mass and
     viscous terms)."""
     return 2 * velocity_degree
+
+NEWTON_BLOCK_ATOL = 1e-8
+"""Absolute Newton tolerance of each field block, as a fraction of its scale (tfm.block_convergence):
+a converged step leaves no block with a residual above 1e-8 of one term of its equation per row."""
 
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton
@@ -355,6 +360,9 @@ class TFMSolver:
         opts[f"{prefix}snes_linesearch_type"] = "bt"
         snes.setFromOptions()
         snes.setTolerances(rtol=rtol, atol=atol, stol=1e-14, max_it=max_it)
+        self.convergence = BlockConvergence(self.mesh.comm, self._block_rows(), self._block_scales,
+                                            rtol=rtol, atol=NEWTON_BLOCK_ATOL, max_it=max_it)
+        snes.setConvergenceTest(self.convergence)
         ksp = snes.getKSP()
         ksp.setType("gmres")
         ksp.setGMRESRestart(KRYLOV_MAX_IT)
@@ -370,6 +378,29 @@ class TFMSolver:
         snes.setMaxLinearSolveFailures(max_it + 1)  # a short GMRES solve is a usable inexact step
         self._b, self._A, self._P = b, A, P
         return snes
+
+    def _block_rows(self):
+        """{field: owned rows of the mixed vector} for u_g, u_s, p, alpha_s (tfm.block_convergence)."""
+        owned = self.W.dofmap.index_map.size_local * self.W.dofmap.index_map_bs
+        rows = {}
+        for name, index in (("u_g", GAS_VELOCITY), ("u_s", SOLIDS_VELOCITY), ("p", PRESSURE),
+                            ("alpha_s", SOLIDS_FRACTION)):
+            dofs = np.asarray(self.W.sub(index).collapse()[1], dtype=np.int32)
+            rows[name] = dofs[dofs < owned]
+        return rows
+
+    def _block_scales(self):
+        """Size of one term of each block's equation per row, on a mean cell of area A
+        (tfm.block_convergence): momentum rho_s g A, mixture u_in sqrt(A), continuity alpha_max A / dt."""
+        if not hasattr(self, "_mean_cell_area"):
+            comm, tdim = self.mesh.comm, self.mesh.topology.dim
+            area = comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ufl.dx(domain=self.mesh))), op=MPI.SUM)
+            cells = comm.allreduce(self.mesh.topology.index_map(tdim).size_local, op=MPI.SUM)
+            self._mean_cell_area = area / cells
+        A, p = self._mean_cell_area, self.params
+        momentum = p.particles.rho_s * max(p.gravity, 1.0) * A
+        return {"u_g": momentum, "u_s": momentum, "p": max(p.inlet.velocity, 1e-3) * np.sqrt(A),
+                "alpha_s": p.particles.alpha_max * A / float(self.c.dt.value)}
 
     def _refresh_factor(self):
         """True when the preconditioner should be refactorised from the current Jacobian (first use,
