@@ -114,16 +114,18 @@ def solids_pressure(closures, c, alpha_s, theta, alpha_s_old):
     return pressure
 
 
-def solids_viscosities(closures, c, alpha_s, theta, u_s_old):
+def solids_viscosities(closures, c, alpha_s, theta, u_s_old, theta_old=None):
     """(mu_s, lambda_s) with mu_s = mu_kin-col + mu_fr + SOLIDS_VISCOSITY_FLOOR a, all at the old state
-    (alpha_s, Theta, u_s_old) (MFIX guide; Schaeffer 1987)."""
+    (alpha_s, Theta, u_s_old) (MFIX guide; Schaeffer 1987). The frictional pressure inside mu_fr takes
+    ``theta_old`` (default ``theta``): with the implicit algebraic Theta, a based-ktgf pressure
+    p_s(Theta(u_s)) over sqrt(I_2D(u_s_old)) made the first Newton step of a bed at rest fail."""
     g0 = radial_distribution_lun(alpha_s, c.alpha_max)
     args = (alpha_s, c.rho_s, c.d, theta, c.e, g0)
     mu = VISCOSITIES[closures.granular_viscosity](*args)
     fv = closures.frictional_viscosity
     if fv is not None:
         i2d = second_invariant_deviatoric(strain_rate(u_s_old))
-        p_fr = frictional_pressure(closures, c, alpha_s, theta, g0)
+        p_fr = frictional_pressure(closures, c, alpha_s, theta if theta_old is None else theta_old, g0)
         if isinstance(fv, FrictionalViscositySrivastavaSundaresan):
             mu = mu + frictional_viscosity_srivastava_sundaresan(p_fr, alpha_s, fv.friction_packing_limit, i2d,
                                                                  theta, c.d, fv.angle_of_internal_friction)
@@ -187,7 +189,7 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 
 
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
-                     gas_advection="supg", solids_advection="supg", front_back=None):
+                     gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
@@ -195,7 +197,8 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     momentum residual (P1-P1 elements). ``gas_advection`` and ``solids_advection``
     (tfm.params.ADVECTION) stabilise each phase's advection by the isotropic ``upwind_stress`` or by
     ``streamline_upwind`` (SUPG). ``front_back`` = (k_g, k_s), the sink coefficients of the front and
-    back walls (tfm.front_back_walls, lagged), or None: f_q = -k_q u_q in each phase's momentum."""
+    back walls (tfm.front_back_walls, lagged), or None: f_q = -k_q u_q in each phase's momentum.
+    ``theta_old``: the last step's Theta, for the frictional pressure of the frictional viscosity."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -204,7 +207,7 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     beta = exchange_coefficient(closures, c, alpha_sn, u_gn, u_sn)
     h = ufl.CellDiameter(extract_domain(w))
     k_g, k_s = front_back if front_back is not None else (None, None)
-    mu_s, lam_s = solids_viscosities(closures, c, alpha_sn, theta, u_sn)
+    mu_s, lam_s = solids_viscosities(closures, c, alpha_sn, theta, u_sn, theta_old)
     sigma_s = (viscous_stress(mu_s, lam_s, strain_rate(u_s))
                - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
     if solids_advection == "upwind-viscosity":

@@ -98,9 +98,10 @@ def quadrature_degree(velocity_degree):
     viscous terms)."""
     return 2 * velocity_degree
 
-NEWTON_BLOCK_ATOL = 1e-8
+NEWTON_BLOCK_ATOL = 1e-10
 """Absolute Newton tolerance of each field block, as a fraction of its scale (tfm.block_convergence):
-a converged step leaves no block with a residual above 1e-8 of one term of its equation per row."""
+a converged step leaves no block with a residual above 1e-10 of one term of its equation per row
+(1e-8 left a resumed run 2.8e-8 away from the straight one, tests/studies/test_run_tfm.py)."""
 
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton
@@ -248,7 +249,8 @@ class TFMSolver:
                                     ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
                                     ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1,
                                     gas_advection=params.gas_advection, solids_advection=params.solids_advection,
-                                    front_back=self._front_back_coefficients()) + self._wall_terms(ds)
+                                    front_back=self._front_back_coefficients(),
+                                    theta_old=self.theta) + self._wall_terms(ds)
         self._refactor = True
         self._stale_used = False
         self._always_refactor = False
