@@ -12,7 +12,8 @@ HEAD`: the committed state; the files in the repository are never touched). The 
 are run on the copy with `pytest -x -q` (--all: without -x); a mutant is killed when they fail,
 survived when they pass. The script prints the table (mutant, change, result, first failing test)
 and exits 1 if any mutant survived, 2 if the unmutated copy already fails or a mutant cannot be
-applied. Each run is niced and single-threaded (NUMBA_NUM_THREADS = OMP_NUM_THREADS = 1).
+applied or a run could not decide (timeout; an FFCx cache entry left broken by an interrupted
+compile, which the message names: remove it). Each run is niced and single-threaded (NUMBA_NUM_THREADS = OMP_NUM_THREADS = 1).
 
     scripts/mutate_closures.py                  # every mutant (49 runs of the test file, about 8 min)
     scripts/mutate_closures.py --list           # the mutants, without running them
@@ -238,11 +239,12 @@ def _environment(copy):
 
 
 def _grouped(failed):
-    """Failing test ids grouped by test function: 'test_a[0.3, 0.55]; test_b'."""
+    """Failing test ids grouped by test function: 'test_a[0.3, 0.55]; test_b'; a test that raised in
+    its set-up (pytest ERROR: a fixture could not even be built) is marked '(error)'."""
     groups = {}
-    for test in failed:
+    for kind, test in failed:
         name, _, param = test.partition("[")
-        groups.setdefault(name, []).append(param.rstrip("]"))
+        groups.setdefault(name + (" (error)" if kind == "ERROR" else ""), []).append(param.rstrip("]"))
     return "; ".join(name + (f"[{', '.join(p for p in params if p)}]" if any(params) else "")
                      for name, params in groups.items())
 
@@ -258,7 +260,12 @@ def run_tests(copy, python, tests, timeout, stop_first=True):
                               preexec_fn=lambda: os.nice(10))
     except subprocess.TimeoutExpired:
         return -1, f"(timeout after {timeout} s)", time.time() - start
-    failed = [t.split("::", 1)[-1] for t in re.findall(r"^(?:FAILED|ERROR) (\S+)", proc.stdout, flags=re.M)]
+    if "JIT compilation timed out" in proc.stdout:  # a broken FFCx cache entry, not the physics
+        orphan = re.search(r"remove (\S+\.c)\)", proc.stdout)
+        return -2, f"(FFCx cache: a failed earlier compile left {orphan.group(1) if orphan else 'a .c file'})", \
+            time.time() - start
+    failed = [(kind, test.split("::", 1)[-1])
+              for kind, test in re.findall(r"^(FAILED|ERROR) (\S+)", proc.stdout, flags=re.M)]
     found = _grouped(failed)
     if proc.returncode not in (0, 1) and not found:
         tail = (proc.stdout + proc.stderr).strip().splitlines()[-1:] or [""]
@@ -319,7 +326,7 @@ def main(argv=None):
                 rc, first, seconds = run_tests(copy, args.python, args.tests, args.timeout, not args.all)
             finally:
                 path.write_text(original)
-            result = "survived" if rc == 0 else "killed"
+            result = "survived" if rc == 0 else "error" if rc < 0 else "killed"
             rows.append((m, result, first, seconds))
             print(f"[{i}/{len(found)}] {m.name}: {result} {first} ({seconds:.0f} s)", flush=True)
 
@@ -329,9 +336,11 @@ def main(argv=None):
     for m, result, first, _ in rows:
         print(f"| {m.name} | {m.path} | {m.what} | {result} | {first} |")
     survived = [m.name for m, result, _, _ in rows if result == "survived"]
-    print(f"\n{len(rows) - len(survived)} of {len(rows)} mutants killed"
-          + (f"; survived: {', '.join(survived)}" if survived else ""))
-    return 1 if survived else 0
+    errors = [m.name for m, result, _, _ in rows if result == "error"]
+    print(f"\n{len(rows) - len(survived) - len(errors)} of {len(rows)} mutants killed"
+          + (f"; survived: {', '.join(survived)}" if survived else "")
+          + (f"; not decided (timeout or FFCx cache error): {', '.join(errors)}" if errors else ""))
+    return 1 if survived else 2 if errors else 0
 
 
 if __name__ == "__main__":
