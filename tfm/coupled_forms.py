@@ -235,6 +235,8 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
             r_s = r_s + k_s * u_s
         solids += streamline_upwind(a_n, c.rho_s, mu_s, beta, u_sn, h, c.dt, v_s, r_s, dx)
     n = ufl.FacetNormal(extract_domain(w))
+    gas += backflow_stabilisation(alpha_gn, c.rho_g, u_gn, u_g, v_g, n, ds_outflow)
+    solids += backflow_stabilisation(a_n, c.rho_s, u_sn, u_s, v_s, n, ds_outflow)
     mixture_flux = alpha_g * u_g + alpha_s * u_s
     mixture = -ufl.inner(mixture_flux, ufl.grad(q)) * dx + ufl.inner(mixture_flux, n) * q * ds_all
     if stabilise_pressure:
@@ -242,6 +244,20 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
         mixture += pressure_stabilisation(tau, r_g, q, dx)
     transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow)
     return gas + solids + mixture + transport
+
+
+BACKFLOW = 1.0
+"""Coefficient of ``backflow_stabilisation`` (at least 1/2 for the energy estimate; Braack & Mucha 2014)."""
+
+
+def backflow_stabilisation(alpha_n, rho, u_n, u, v, n, ds_outflow):
+    """BACKFLOW alpha rho (u^n.n)^- u.v ds on the outflow boundary, (u.n)^- = max(-u.n, 0): the
+    directional do-nothing condition (Braack & Mucha, J. Comput. Math. 32 (2014) 507; Moghadam et al.,
+    Comput. Mech. 48 (2011) 277). Zero where the flow leaves, so consistent with the do-nothing
+    outlet; where a phase re-enters, its inflowing kinetic energy is removed instead of fed back.
+    Without it the gas at the zhao2008-slot outlet reached 1e4 m/s after 1.88 s with SUPG advection."""
+    inflow = 0.5 * (abs(ufl.dot(u_n, n)) - ufl.dot(u_n, n))
+    return BACKFLOW * alpha_n * rho * inflow * ufl.inner(u, v) * ds_outflow
 
 
 def gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c):
