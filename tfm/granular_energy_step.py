@@ -10,8 +10,11 @@ with the new alpha_s, u_s, u_g of the step and the closures of tfm.closures at t
   implicit upwind facet fluxes of alpha_s Theta, so a uniform Theta is transported exactly with the
   discrete solids mass; cells without solids carry the momentum floor fraction (ALPHA_FLOOR) so that
   every row has a mass;
-- conduction div(k grad Theta): the two-point flux avg(k) [Theta] [v] / avg(h) on interior facets
-  (cell-centred finite volumes); walls are adiabatic unless the wall is Johnson-Jackson, whose flux
+- conduction div(k grad Theta): the two-point flux avg(k) [Theta] [v] / |(x_c+ - x_c-) . n| on
+  interior facets, x_c the cell centroids (cell-centred finite volumes; exact for the flux normal to
+  the line of centres). Until 2026-12-17 it divided by avg(h), the mean cell diameter, which on
+  triangles is not the centre distance: the conduction of a Theta wave was 0.42 of the kinetic-theory
+  rate on right triangles (tests/tfm/test_closure_physics.py); walls are adiabatic unless the wall is Johnson-Jackson, whose flux
   q_w (tfm.closures.johnson_jackson_wall.wall_energy_flux) enters with its slip production explicit
   and its wall-collision dissipation implicit, C sqrt(Theta^n) Theta;
 - sinks implicit: dissipation gamma = D Theta^(3/2) linearised as D sqrt(Theta^n) Theta (Eq. 4),
@@ -50,6 +53,16 @@ CONDUCTIVITY_THETA_FLOOR = 1e-10
 """Added (m2/s2) to Theta^n inside k_Theta ~ sqrt(Theta): a cold bed still conducts a little."""
 
 
+def centre_distance(mesh):
+    """|(x_c+ - x_c-) . n| on interior facets: the distance between the centroids of the two cells,
+    normal to the facet (the two-point flux's length)."""
+    V0 = fem.VectorFunctionSpace(mesh, ("DG", 0))
+    centres = fem.Function(V0)
+    centres.interpolate(lambda x: x[:mesh.geometry.dim])
+    n = ufl.FacetNormal(mesh)
+    return abs(ufl.dot(centres("+") - centres("-"), n("+")))
+
+
 class GranularEnergyStep:
     """Assembles and solves the module docstring's DG0 system; ``step()`` overwrites ``theta``.
 
@@ -66,7 +79,6 @@ class GranularEnergyStep:
         a, a_n = momentum_fraction(alpha_s), momentum_fraction(alpha_sn)
         th_n = ufl.max_value(theta, 0.0)
         g0 = radial_distribution_lun(a, c.alpha_max)
-        h = ufl.CellDiameter(Q.mesh)
 
         k = CONDUCTIVITIES[pde.conductivity](a, c.rho_s, c.d, th_n + CONDUCTIVITY_THETA_FLOOR, c.e, g0)
         args = (a, c.rho_s, c.d, th_n, c.e, g0)
@@ -80,7 +92,7 @@ class GranularEnergyStep:
 
         form = (1.5 * c.rho_s * (a * T - a_n * th_n) / c.dt * v * dx
                 + 1.5 * c.rho_s * upwind_flux_form(a * T, v, u_s, ds(tags.OUTLET))
-                + ufl.avg(k) * ufl.jump(T) * ufl.jump(v) / ufl.avg(h) * ufl.dS
+                + ufl.avg(k) * ufl.jump(T) * ufl.jump(v) / centre_distance(Q.mesh) * ufl.dS
                 + (dissipation_coefficient(a, c.rho_s, c.d, c.e, g0) * ufl.sqrt(th_n) + 3.0 * beta
                    + pressure_per_theta * ufl.max_value(div_u, 0.0)) * T * v * dx
                 - (viscous_production + pressure_per_theta * th_n * ufl.max_value(-div_u, 0.0)) * v * dx)

@@ -438,9 +438,6 @@ def test_conduction_relaxes_a_theta_wave_at_the_kinetic_theory_rate():
     assert rate == pytest.approx(expected, rel=2e-4)
 
 
-@pytest.mark.xfail(strict=True, reason="GranularEnergyStep's two-point conduction flux divides by avg(CellDiameter), "
-                   "which on triangles is not the distance between the cell centres: the measured rate is 0.41 of "
-                   "the kinetic-theory rate (docs/verification.md)")
 def test_conduction_on_the_solvers_triangles_at_the_kinetic_theory_rate():
     """The conduction case on right-angled triangles of aspect 1 (the solver's meshes are triangles),
     20 x 2 squares over L = 0.05 m: expected as above with the cell-centred factor for hx = L/20
