@@ -86,7 +86,14 @@ def run_cases(cases: dict, items=()) -> list:
     records = []
     for name, fn in cases.items():
         mine = {k: v for k, v in kw.items() if k in keywords(fn)}
-        records += [{"case": name, **rec} for rec in fn(**mine)]
+        try:
+            found = fn(**mine)
+        except ValueError as exc:   # an engine refused a value given by --set (bad input, exit 2)
+            if not mine:
+                raise
+            given = ", ".join(f"{k}={v!r}" for k, v in mine.items())
+            raise SceneError("--set", f"{name} with {given}: {exc}") from None
+        records += [{"case": name, **rec} for rec in found]
     return records
 
 

@@ -424,6 +424,40 @@ def solids_mass_closed_box(cells=16, steps=1000, courant=0.9):
                    f"{res['excess']:.1e}", tolerance=0.0)]
 
 
+def front_back_inlet_pressure(gap, viscosity=1e-3, velocity=0.2, density=1.0, height=0.05, steps=40):
+    """Inlet-mean gas pressure (Pa) of gas alone driven up a slip-walled column 0.01 m wide and
+    ``height`` high between front and back walls ``gap`` apart (None: no such walls), after ``steps``
+    steps of 2e-3 s (many relaxation times rho D^2/(12 mu)); P1-P1, the production forms."""
+    from coupling.rectangle_mesh import tagged_rectangle
+    from meshes import tags
+    from tfm.params import Closures, Gas, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallFreeSlip
+    from tfm.solver import TFMSolver
+    msh, facet_tags = tagged_rectangle(0.01, height, 2, 10)
+    params = TFMParams(closures=Closures(granular_temperature=GranularTemperatureAlgebraic()),
+                       gas=Gas(rho_g=density, mu_g=viscosity), solids_wall=WallFreeSlip(), inlet=Inlet(velocity=velocity),
+                       time=TimeStepping(dt=2e-3, t_end=1.0), initial_alpha_s=0.0, bed_height=1e-3,
+                       element="P1-P1", front_back_gap=gap)
+    solver = TFMSolver(msh, facet_tags, params, gas_wall_slip=True)
+    solver.patch_bed()
+    for _ in range(steps):
+        solver.step()
+    p = ufl.split(solver.w_n)[2]
+    area = fem.assemble_scalar(fem.form(1.0 * solver.ds(tags.INLET)))
+    return fem.assemble_scalar(fem.form(p * solver.ds(tags.INLET))) / area
+
+
+def front_back_poiseuille(gap=0.01, viscosity=1e-3, velocity=0.2):
+    """Gas between the front and back walls of a slot (tfm.front_back_walls) against plane Poiseuille
+    flow: the pressure drop over the column, less its hydrostatic part, is 12 mu U L / D^2
+    (Batchelor 1967, Sec. 4.2), to 1e-3."""
+    height, density, g = 0.05, 1.0, 9.81
+    dp = front_back_inlet_pressure(gap, viscosity, velocity, density, height) - density * g * height
+    expected = 12.0 * viscosity * velocity * height / gap ** 2
+    return [record(f"friction pressure drop, D = {gap:g} m", dp, expected, "Pa",
+                   f"gas alone, mu {viscosity:g} Pa s, U {velocity:g} m/s, column {height:g} m; expected: "
+                   f"12 mu U L / D^2 (plane Poiseuille, Batchelor 1967)", tolerance=1e-3)]
+
+
 def flow_mms_p1(coarsest=None, levels=None):
     """flow_mms on the stabilised equal-order pair (TFMParams.element 'P1-P1')."""
     return flow_mms(coarsest, levels, velocity_degree=1)
@@ -435,5 +469,6 @@ CASES = {
     "granular_temperature_haff": granular_temperature_haff,
     "closures": closures,
     "solids_mass_closed_box": solids_mass_closed_box,
+    "front_back_poiseuille": front_back_poiseuille,
 }
 SLOW: set = set()   # none yet: each case runs in seconds

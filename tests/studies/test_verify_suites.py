@@ -44,3 +44,11 @@ def test_set_reaches_a_coupling_case_and_json_carries_the_records(capsys):
 def test_set_refused_when_no_selected_case_takes_it(capsys):
     assert main(["verify", "tfm.closures", "--set", "particles.diameter=3e-3"]) == 2
     assert "diameter" in capsys.readouterr().err
+
+
+def test_a_value_an_engine_refuses_is_bad_input(capsys):
+    """verify --set with a value the engine's parameters refuse: one line naming it, exit 2."""
+    from studies.cli import main
+    assert main(["verify", "tfm.front_back_poiseuille", "--set", "gap=-1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "gap=-1" in err[0] and "front_back_gap" in err[0], err
