@@ -189,7 +189,8 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 
 
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
-                     gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None):
+                     gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None,
+                     sources=None):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
@@ -198,7 +199,10 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     (tfm.params.ADVECTION) stabilise each phase's advection by the isotropic ``upwind_stress`` or by
     ``streamline_upwind`` (SUPG). ``front_back`` = (k_g, k_s), the sink coefficients of the front and
     back walls (tfm.front_back_walls, lagged), or None: f_q = -k_q u_q in each phase's momentum.
-    ``theta_old``: the last step's Theta, for the frictional pressure of the frictional viscosity."""
+    ``theta_old``: the last step's Theta, for the frictional pressure of the frictional viscosity.
+    ``sources`` = (f_g, f_s, g_mixture, g_alpha), body sources of the four equations (a manufactured
+    solution's, tfm.production_mms), or None: subtracted from the Galerkin terms and from the strong
+    residuals of SUPG and PSPG, so that the stabilisation stays consistent with them."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -218,7 +222,11 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
         tau_g = tau_g + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h)
     gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, tau_g, beta, u_s,
                                   c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True)
+    f_g, f_s, g_mix, g_alpha = sources if sources is not None else (None,) * 4
     r_g = gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c)
+    if f_g is not None:
+        gas -= ufl.inner(f_g, v_g) * dx
+        r_g = r_g - f_g
     if k_g is not None:
         gas += sink(k_g, u_g, v_g) * dx
         r_g = r_g + k_g * u_g
@@ -229,10 +237,14 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
                                      u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True)
     if k_s is not None:
         solids += sink(k_s, u_s, v_s) * dx
+    if f_s is not None:
+        solids -= ufl.inner(f_s, v_s) * dx
     if solids_advection == "supg":
         r_s = solids_strong_residual(u_s, u_sn, p, a, alpha_s, beta, u_g, c)
         if k_s is not None:
             r_s = r_s + k_s * u_s
+        if f_s is not None:
+            r_s = r_s - f_s
         solids += streamline_upwind(a_n, c.rho_s, mu_s, beta, u_sn, h, c.dt, v_s, r_s, dx)
     n = ufl.FacetNormal(extract_domain(w))
     gas += backflow_stabilisation(alpha_gn, c.rho_g, u_gn, u_g, v_g, n, ds_outflow)
@@ -243,6 +255,10 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
         tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, c.dt)
         mixture += pressure_stabilisation(tau, r_g, q, dx)
     transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow)
+    if g_mix is not None:
+        mixture -= g_mix * q * dx
+    if g_alpha is not None:
+        transport -= g_alpha * r * dx
     return gas + solids + mixture + transport
 
 

@@ -458,6 +458,38 @@ def front_back_poiseuille(gap=0.01, viscosity=1e-3, velocity=0.2):
                    f"12 mu U L / D^2 (plane Poiseuille, Batchelor 1967)", tolerance=1e-3)]
 
 
+PRODUCTION_SPACE_ORDERS = {"u_g": 2.0, "u_s": 2.0, "alpha_s": 1.0, "p": 1.0}
+"""P1 velocities (L2: 2), DG0 upwind solids fraction (1), PSPG pressure (at least 1, one-sided)."""
+PRODUCTION_TIME_ORDER = 1.0
+"""Backward Euler with lagged coefficients."""
+
+
+def production_mms(solids_advection="upwind-viscosity", gas_advection="supg"):
+    """The production step (tfm.production_mms: both phases, time dependent, advective, the default
+    stabilisation and DG0 transport) against its manufactured solution: observed orders in space
+    (N 16 -> 32, dt 5e-4 s over 0.005 s) and in time (self-convergence on N 16, dt = 0.2 s / 16 ->
+    / 32), each within 0.2 of the expected order (the pressure's one-sided)."""
+    from tfm.params import TFMParams
+    from tfm.production_mms import FIELDS, space_orders, time_orders
+    params = TFMParams(element="P1-P1", solids_advection=solids_advection, gas_advection=gas_advection)
+    errors, space = space_orders((8, 16, 32), dt=5e-4, t_end=0.005, params=params)
+    diffs, time = time_orders(16, (8, 16, 32), 0.2, params=params)
+    records = []
+    for col, name in enumerate(FIELDS):
+        expected = PRODUCTION_SPACE_ORDERS[name]
+        tolerance = 0.2 / expected
+        if name == "p" and space[-1, col] >= expected - 0.2:
+            tolerance = max(tolerance, abs(space[-1, col] - expected) / expected)
+        records.append(record(f"{name} order in h, N 16->32", space[-1, col], expected, "-",
+                              "L2 errors on N = 8, 16, 32: " + ", ".join(f"{e:.3e}" for e in errors[:, col])
+                              + f"; gas {gas_advection}, solids {solids_advection}", tolerance=tolerance))
+    for col, name in enumerate(FIELDS):
+        records.append(record(f"{name} order in dt, T/16->T/32", time[-1, col], PRODUCTION_TIME_ORDER, "-",
+                              "differences between dt and dt/2 on N = 16: "
+                              + ", ".join(f"{d:.3e}" for d in diffs[:, col]), tolerance=0.2))
+    return records
+
+
 def flow_mms_p1(coarsest=None, levels=None):
     """flow_mms on the stabilised equal-order pair (TFMParams.element 'P1-P1')."""
     return flow_mms(coarsest, levels, velocity_degree=1)
@@ -470,5 +502,6 @@ CASES = {
     "closures": closures,
     "solids_mass_closed_box": solids_mass_closed_box,
     "front_back_poiseuille": front_back_poiseuille,
+    "production_mms": production_mms,
 }
 SLOW: set = set()   # none yet: each case runs in seconds

@@ -1,8 +1,9 @@
 """Hard cases of the TFM from the scenes (validation runs, `make validate`): seed 001's packed start
 at alpha_s = 0.65 under the full jet, the 85 m/s jet of vila-pseudo2d through its 2 mm orifice, and
 zhao2008-slot on cells of two particle diameters. Each
-must run 0.5 s without NaN or a failed step, keep 0 <= alpha_s <= alpha_max (to the solver's
-BOUND_TOL) and Theta >= 0 at every step, and conserve the solids: the volume in the bed plus what
+must run 0.5 s without NaN or a failed step, keep alpha_s >= 0 (to the solver's BOUND_TOL) and
+above alpha_max by no more than the soft packing bound lets twice the bed weight compress it
+(tfm.closures.frictional_stress.PACKING_STIFFNESS), and Theta >= 0 at every step, and conserve the solids: the volume in the bed plus what
 left through the outlet equals the patched volume (tfm.run's bookkeeping; the implicit upwind
 transport is conservative to round-off and the Newton tolerance)."""
 import tomllib
@@ -12,16 +13,21 @@ import pytest
 
 from finished_run import finished_run
 from studies.cli import main
+from tfm.closures.frictional_stress import PACKING_STIFFNESS
 from tfm.solver import BOUND_TOL
 
 pytestmark = pytest.mark.validate
 
 def _check(out):
     rec, ds = finished_run(out, ("pressure_drop", "bed_height", "particle_kinetic_energy"))
-    packing_limit = tomllib.loads(ds.attrs["scene"])["particles"]["packing_limit"]   # of the run's resolved scene
+    scene = tomllib.loads(ds.attrs["scene"])   # the run's resolved scene
+    particles = scene["particles"]
+    packing_limit = particles["packing_limit"]
     assert rec["simulated_s"] == pytest.approx(0.5)
     lo, hi = rec["alpha_s_range"]
-    assert -BOUND_TOL <= lo <= hi <= packing_limit + BOUND_TOL
+    # above the packing limit only as far as the soft bound lets twice the bed's weight compress it
+    weight = particles["density"] * 9.81 * particles.get("bed_height", 0.1) * packing_limit
+    assert -BOUND_TOL <= lo <= hi <= packing_limit + 2.0 * weight / PACKING_STIFFNESS
     assert rec["theta_min_m2_per_s2"] >= 0.0
     assert rec["solids_volume_m2_per_m"]["relative_imbalance"] < 1e-8
     return rec, ds

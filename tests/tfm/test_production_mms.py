@@ -1,0 +1,32 @@
+"""The production TFM step against its manufactured solution (tfm/production_mms.py).
+
+Observed orders of the fields of `spoutbed verify tfm.production_mms` (P1-P1, PSPG, gas SUPG,
+solids upwind viscosity, DG0 upwind transport, backward Euler): in space P1 velocities 2, DG0
+solids fraction 1, PSPG pressure at least 1; in time 1. The gas velocity does not converge in time
+on N = 16 (the difference between the dt and dt/2 solutions stays at 4.3e-3 from T/16 on, with
+SUPG or the upwind viscosity alike): marked as a strict xfail until that is understood.
+"""
+import pytest
+
+from tfm.verification import production_mms
+
+
+@pytest.fixture(scope="module")
+def records():
+    return {r["name"]: r for r in production_mms()}
+
+
+@pytest.mark.parametrize("name", ["u_g order in h, N 16->32", "u_s order in h, N 16->32",
+                                  "alpha_s order in h, N 16->32", "p order in h, N 16->32",
+                                  "u_s order in dt, T/16->T/32", "alpha_s order in dt, T/16->T/32",
+                                  "p order in dt, T/16->T/32"])
+def test_observed_order(records, name):
+    r = records[name]
+    print(f"\n{name}: {r['measured']:.3f} (expected {r['expected']:g}); {r['note']}")
+    assert r["rel_error"] <= r["tolerance"], r
+
+
+@pytest.mark.xfail(strict=True, reason="the gas velocity does not converge in time on N = 16 (docs/tfm.md)")
+def test_gas_velocity_order_in_time(records):
+    r = records["u_g order in dt, T/16->T/32"]
+    assert r["rel_error"] <= r["tolerance"], r
