@@ -123,6 +123,9 @@ class Numerics:
                                     "'upwind-viscosity' (isotropic alpha_s rho_s |u_s| h / 4; written to result.nc "
                                     "as solids_viscosity_artificial) or 'supg' (consistent, but alone not yet stable "
                                     "for the dilute solids of a jet: docs/tfm.md)", rule=r.one_of("upwind-viscosity", "supg"))
+    tfm_solids_transport: str = key("upwind", doc="TFM solids-fraction transport: 'upwind' (first order, DG0) or "
+                                    "'muscl' (limited linear reconstruction, Barth-Jespersen, lagged slopes; second "
+                                    "order where smooth; serial runs only)", rule=r.one_of("upwind", "muscl"))
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())

@@ -28,6 +28,7 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
   numerics.tfm_element                                    -> element ('P1-P1' or 'P2-P1')
   numerics.tfm_gas_advection, tfm_solids_advection       -> gas_advection, solids_advection ('supg' or
                                                              'upwind-viscosity')
+  numerics.tfm_solids_transport                           -> solids_transport ('upwind' or 'muscl')
   walls.front_back, geometry.depth                        -> front_back_gap (D, or None without those walls)
   walls.gas                                               -> gas_wall_slip(scene) (TFMSolver option)
 
@@ -68,6 +69,7 @@ _KEYS = {
     "TFMParams.bed_height": "particles.bed_height", "TFMParams.element": "numerics.tfm_element",
     "TFMParams.gas_advection": "numerics.tfm_gas_advection",
     "TFMParams.solids_advection": "numerics.tfm_solids_advection",
+    "TFMParams.solids_transport": "numerics.tfm_solids_transport",
     "TFMParams.front_back_gap": "geometry.depth",
     "FrictionalViscositySchaeffer.": "effects.frictional-viscosity-schaeffer.",
     "FrictionalViscositySrivastavaSundaresan.": "effects.frictional-viscosity-srivastava-sundaresan.",
@@ -201,5 +203,6 @@ def tfm_params(scene) -> tp.TFMParams:
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        gas_advection=n.tfm_gas_advection,
                                        solids_advection=n.tfm_solids_advection,
+                                       solids_transport=n.tfm_solids_transport,
                                        front_back_gap=front_back_gap(scene),
                                        bed_height=static_bed_height(scene)))

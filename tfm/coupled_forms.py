@@ -190,7 +190,7 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
                      gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None,
-                     sources=None):
+                     sources=None, reconstruction=None):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
@@ -202,7 +202,9 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     ``theta_old``: the last step's Theta, for the frictional pressure of the frictional viscosity.
     ``sources`` = (f_g, f_s, g_mixture, g_alpha), body sources of the four equations (a manufactured
     solution's, tfm.production_mms), or None: subtracted from the Galerkin terms and from the strong
-    residuals of SUPG and PSPG, so that the stabilisation stays consistent with them."""
+    residuals of SUPG and PSPG, so that the stabilisation stays consistent with them.
+    ``reconstruction`` = (s, x_c): the solids fraction's facet values from the limited slopes of
+    tfm.limited_slopes (lagged), or None (first-order upwind)."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -254,7 +256,8 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     if stabilise_pressure:
         tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, c.dt)
         mixture += pressure_stabilisation(tau, r_g, q, dx)
-    transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow)
+    transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow,
+                                                                         reconstruction=reconstruction)
     if g_mix is not None:
         mixture -= g_mix * q * dx
     if g_alpha is not None:

@@ -18,6 +18,9 @@ from coupling.drag import DRAG_LAWS
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
 """Velocity-pressure pairs of the coupled solver and their velocity degree (the pressure is P1)."""
+SOLIDS_TRANSPORT = ("upwind", "muscl")
+"""Solids-fraction facet values: first-order upwind, or the limited linear reconstruction of
+tfm.limited_slopes (second order where smooth)."""
 ADVECTION = ("upwind-viscosity", "supg")
 """Stabilisation of a phase's momentum advection (tfm.coupled_forms): an isotropic artificial viscosity
 alpha rho UPWIND_VISCOSITY |u| h (inconsistent: it stays when the mesh is refined only as h), or
@@ -290,6 +293,8 @@ class TFMParams:
     solids_advection: str = "upwind-viscosity"
     """Stabilisation of the solids advection, one of ADVECTION (tfm.coupled_forms). 'supg' alone lets the
     dilute solids in the jet and above the bed develop grid-scale velocities (docs/tfm.md)."""
+    solids_transport: str = "upwind"
+    """Solids-fraction transport, one of SOLIDS_TRANSPORT."""
     front_back_gap: Optional[float] = None
     """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
     When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
@@ -306,6 +311,7 @@ class TFMParams:
         _choice(self, "element", ELEMENTS)
         _choice(self, "gas_advection", ADVECTION)
         _choice(self, "solids_advection", ADVECTION)
+        _choice(self, "solids_transport", SOLIDS_TRANSPORT)
         if self.front_back_gap is not None:
             _positive(self, "front_back_gap")
         value = self.initial_alpha_s

@@ -97,7 +97,7 @@ class _Diagnostics:
         self.solids = fem.form(alpha_s * ufl.dx)
         self.moment = fem.form(alpha_s * x[1] * ufl.dx)
         self.kinetic = fem.form(0.5 * alpha_s * c.rho_s * ufl.inner(u_s, u_s) * ufl.dx)
-        self.outflow = fem.form(outflow_rate_form(alpha_s, u_s, ds(tags.OUTLET)))
+        self.outflow = fem.form(outflow_rate_form(alpha_s, u_s, ds(tags.OUTLET), solver.reconstruction))
         mesh = solver.mesh
         self.V1 = fem.VectorFunctionSpace(mesh, ("CG", 1))
         self.Q1 = fem.FunctionSpace(mesh, ("CG", 1))

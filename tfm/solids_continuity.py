@@ -26,27 +26,44 @@ from dolfinx.fem.petsc import assemble_vector
 from petsc4py import PETSc
 
 
-def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None):
+def reconstructed(alpha, reconstruction, side=None):
+    """alpha + s . (x - x_c) on a facet (one ``side`` of an interior facet, or the boundary), with
+    ``reconstruction`` = (s, x_c) the limited slopes and cell centres of tfm.limited_slopes; alpha
+    itself without one (first-order upwind)."""
+    if reconstruction is None:
+        return alpha if side is None else alpha(side)
+    slope, centre = reconstruction
+    x = ufl.SpatialCoordinate(extract_unique_domain(slope))
+    if side is None:
+        return alpha + ufl.dot(slope, x - centre)
+    return alpha(side) + ufl.dot(slope(side), x - centre(side))
+
+
+def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None, reconstruction=None):
     """Net outflow of alpha per cell tested with w: the facet terms of the module docstring.
 
     ``w`` may be a component of a mixed test function; ``ds`` is where solids may cross the boundary
     (the whole boundary by default; the coupled solver passes the outlet only, so walls are
-    impermeable to the transport whatever the discrete wall velocity)."""
+    impermeable to the transport whatever the discrete wall velocity). ``reconstruction`` = (s, x_c)
+    takes the upwind value from the limited linear reconstruction (``reconstructed``): second order
+    where the field is smooth (numerics.tfm_solids_transport = 'muscl')."""
     n = ufl.FacetNormal(extract_unique_domain(w))
     un = 0.5 * (ufl.dot(u, n) + abs(ufl.dot(u, n)))
-    form = (un("+") * alpha_n("+") - un("-") * alpha_n("-")) * ufl.jump(w) * ufl.dS + un * alpha_n * w * ds
+    plus, minus = reconstructed(alpha_n, reconstruction, "+"), reconstructed(alpha_n, reconstruction, "-")
+    form = ((un("+") * plus - un("-") * minus) * ufl.jump(w) * ufl.dS
+            + un * reconstructed(alpha_n, reconstruction) * w * ds)
     if alpha_inflow is not None:
         form -= 0.5 * (ufl.dot(u, n) - abs(ufl.dot(u, n))) * alpha_inflow * w * ds
     return form
 
 
-def outflow_rate_form(alpha, u, ds):
+def outflow_rate_form(alpha, u, ds, reconstruction=None):
     """int (u.n)^+ alpha ds over ``ds`` (m2/s per metre of depth in 2D): the boundary term of
     ``upwind_flux_form`` with w = 1, the rate at which the solids volume leaves through ``ds``.
     Evaluated at the new state of a step of the implicit transport, dt times it is exactly what that
     step removed, so the solids volume plus the cumulative outflow stays constant to round-off."""
     n = ufl.FacetNormal(extract_unique_domain(alpha))
-    return 0.5 * (ufl.dot(u, n) + abs(ufl.dot(u, n))) * alpha * ds
+    return 0.5 * (ufl.dot(u, n) + abs(ufl.dot(u, n))) * reconstructed(alpha, reconstruction) * ds
 
 
 ROUNDOFF = 1e-12

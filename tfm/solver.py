@@ -58,6 +58,7 @@ from tfm.closures.strain_rate import strain_rate
 from tfm.closures.granular_viscosity import VISCOSITIES
 from tfm.coupled_forms import artificial_viscosities, coupled_residual, exchange_coefficient, momentum_fraction
 from tfm.front_back_walls import gas_sink_coefficient, solids_sink_coefficient
+from tfm.limited_slopes import LimitedSlopes
 from tfm.granular_energy_step import GranularEnergyStep
 from tfm.theta_bounds import theta_cap
 from tfm.params import ELEMENTS, GranularTemperaturePDE, TFMParams, WallJohnsonJackson, WallNoSlip
@@ -244,13 +245,20 @@ class TFMSolver:
             raise ValueError("TFM: every gas velocity dof of the inlet lies on a no-slip wall (a P1 inlet one "
                              "cell wide), so no gas could enter: use at least two cells across the inlet or P2-P1")
         theta = self.theta if self.transported_theta or not IMPLICIT_THETA else self._algebraic_theta(implicit=True)
+        self.slopes = None
+        if params.solids_transport == "muscl":
+            if mesh.comm.size > 1:
+                raise ValueError("TFM: solids_transport 'muscl' runs in serial only (its slopes need every "
+                                 "neighbour cell); use 'upwind' under MPI")
+            self.slopes = LimitedSlopes(self.W.sub(3).collapse()[0])
+        self.reconstruction = (self.slopes.slope, self.slopes.centre) if self.slopes is not None else None
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures,
                                     ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
                                     ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1,
                                     gas_advection=params.gas_advection, solids_advection=params.solids_advection,
                                     front_back=self._front_back_coefficients(),
-                                    theta_old=self.theta) + self._wall_terms(ds)
+                                    theta_old=self.theta, reconstruction=self.reconstruction) + self._wall_terms(ds)
         self._refactor = True
         self._stale_used = False
         self._always_refactor = False
@@ -552,6 +560,8 @@ class TFMSolver:
     def step(self) -> StepReport:
         """Advance one step of (at most) the current dt; cut dt and retry on failure (module docstring)."""
         dt, cuts = self.dt, 0
+        if self.slopes is not None:   # lagged limited slopes of the step's old alpha_s
+            self.slopes.update(self.alpha_values())
         while True:
             self.c.dt.value = dt
             self._set_inlet(self.t + dt)

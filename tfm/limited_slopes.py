@@ -1,0 +1,85 @@
+"""Limited linear reconstruction of a cellwise-constant (DG0) field: the second-order part of the
+solids transport (numerics.tfm_solids_transport = 'muscl').
+
+For each cell K the least-squares gradient over its face neighbours j (Barth 1991),
+
+    G_K = argmin sum_j (a_K + G . (x_j - x_K) - a_j)^2,
+
+limited by Barth & Jespersen (AIAA 89-0366, 1989): phi_K = min over the facets f of K of
+min(1, (M_K - a_K)/(G . (x_f - x_K))) where G . (x_f - x_K) > 0, (m_K - a_K)/(G . (x_f - x_K)) where
+< 0, with M_K, m_K the largest and smallest a over K and its neighbours; s_K = phi_K G_K. The
+reconstructed facet values a_K + s_K . (x_f - x_K) then lie within the neighbours' range (so in
+[0, alpha_max] for a bounded field). The slopes are of the old state and enter the implicit upwind
+flux as an explicit correction (deferred correction): first-order upwind where the limiter acts,
+second order where the field is smooth.
+"""
+from __future__ import annotations
+
+import numpy as np
+from dolfinx import fem
+
+
+class LimitedSlopes:
+    """Precomputed neighbours of the local cells; ``update(values)`` writes the limited slopes of the
+    DG0 values (dof order of the scalar space ``Q``) into ``self.slope`` (a DG0 vector Function),
+    whose ``self.centre`` holds the cell centroids. Serial meshes only."""
+
+    def __init__(self, Q):
+        mesh = Q.mesh
+        tdim = mesh.topology.dim
+        mesh.topology.create_connectivity(tdim, tdim - 1)
+        mesh.topology.create_connectivity(tdim - 1, tdim)
+        c2f = mesh.topology.connectivity(tdim, tdim - 1)
+        f2c = mesh.topology.connectivity(tdim - 1, tdim)
+        n_cells = mesh.topology.index_map(tdim).size_local + mesh.topology.index_map(tdim).num_ghosts
+        V0 = fem.VectorFunctionSpace(mesh, ("DG", 0))
+        self.slope, self.centre = fem.Function(V0), fem.Function(V0)
+        self._q_dof = np.array([Q.dofmap.cell_dofs(k)[0] for k in range(n_cells)])
+        self._v_dof = np.array([V0.dofmap.cell_dofs(k)[0] for k in range(n_cells)])
+        self.centres = V0.tabulate_dof_coordinates()[self._v_dof, :2]
+        self.centre.x.array.reshape(-1, 2)[self._v_dof] = self.centres
+        facet_mid = _facet_midpoints(mesh)
+        per = c2f.links(0).size
+        self.facet_offsets = np.zeros((n_cells, per, 2))
+        self.neighbours = np.full((n_cells, per), -1, dtype=np.int64)
+        for k in range(n_cells):
+            for i, f in enumerate(c2f.links(k)):
+                self.facet_offsets[k, i] = facet_mid[f] - self.centres[k]
+                cells = f2c.links(f)
+                other = cells[cells != k]
+                if other.size:
+                    self.neighbours[k, i] = other[0]
+        self.has = self.neighbours >= 0
+        nb = np.where(self.has, self.neighbours, 0)
+        d = np.where(self.has[..., None], self.centres[nb] - self.centres[:, None, :], 0.0)
+        self._d = d
+        normal = np.einsum("kji,kjl->kil", d, d)
+        self._inverse = np.linalg.pinv(normal)
+
+    def update(self, values):
+        """self.slope = the limited slopes of ``values`` (DG0 dof order of Q)."""
+        self.slope.x.array.reshape(-1, 2)[self._v_dof] = self.slopes(np.asarray(values)[self._q_dof])
+        self.slope.x.scatter_forward()
+
+    def slopes(self, a):
+        """Barth-Jespersen-limited least-squares gradients of the cell values ``a`` (cell order; module
+        docstring), (n_cells, 2)."""
+        nb = np.where(self.has, self.neighbours, 0)
+        diff = np.where(self.has, a[nb] - a[:, None], 0.0)
+        grad = np.einsum("kil,kl->ki", self._inverse, np.einsum("kji,kj->ki", self._d, diff))
+        hi = np.maximum(a, np.where(self.has, a[nb], -np.inf).max(axis=1))
+        lo = np.minimum(a, np.where(self.has, a[nb], np.inf).min(axis=1))
+        delta = np.einsum("kji,ki->kj", self.facet_offsets, grad)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            up = np.where(delta > 1e-300, (hi - a)[:, None] / delta, np.inf)
+            down = np.where(delta < -1e-300, (lo - a)[:, None] / delta, np.inf)
+        phi = np.clip(np.minimum(up, down).min(axis=1), 0.0, 1.0)
+        return grad * phi[:, None]
+
+
+def _facet_midpoints(mesh):
+    """Midpoint (x, z) of every local facet, in facet index order."""
+    from dolfinx.mesh import compute_midpoints
+    tdim = mesh.topology.dim
+    n_facets = mesh.topology.index_map(tdim - 1).size_local + mesh.topology.index_map(tdim - 1).num_ghosts
+    return compute_midpoints(mesh, tdim - 1, np.arange(n_facets, dtype=np.int32))[:, :2]
