@@ -10,8 +10,12 @@ min(1, (M_K - a_K)/(G . (x_f - x_K))) where G . (x_f - x_K) > 0, (m_K - a_K)/(G 
 < 0, with M_K, m_K the largest and smallest a over K and its neighbours; s_K = phi_K G_K. The
 reconstructed facet values a_K + s_K . (x_f - x_K) then lie within the neighbours' range (so in
 [0, alpha_max] for a bounded field). The slopes are of the old state and enter the implicit upwind
-flux as an explicit correction (deferred correction): first-order upwind where the limiter acts,
-second order where the field is smooth.
+flux multiplicatively: the facet value of cell K is alpha_K^(n+1) (1 + q_K . (x_f - x_K)) with the
+relative slope q_K = s_K / alpha_K^n, whose factor is >= 0 by the limiter. The flux stays linear in
+the new alpha_s with non-negative coefficients, so the transport matrix keeps the M-matrix signs of
+first-order upwind (alpha_s >= 0 for any dt) and is conservative; it is second order where the field
+is smooth, first order where the limiter acts. (An additive correction alpha^(n+1) + s . (x_f - x_K)
+drained nearly empty cells below zero: alpha_s = -1.0e-10 at t = 0.064 s of zhao2008-slot.)
 """
 from __future__ import annotations
 
@@ -19,10 +23,14 @@ import numpy as np
 from dolfinx import fem
 
 
+EMPTY_CELL = 1e-6
+"""Cells with less solids than this keep the first-order upwind value (relative slope 0)."""
+
+
 class LimitedSlopes:
-    """Precomputed neighbours of the local cells; ``update(values)`` writes the limited slopes of the
-    DG0 values (dof order of the scalar space ``Q``) into ``self.slope`` (a DG0 vector Function),
-    whose ``self.centre`` holds the cell centroids. Serial meshes only."""
+    """Precomputed neighbours of the local cells; ``update(values)`` writes the relative limited slopes
+    q = s / alpha of the DG0 values (dof order of the scalar space ``Q``) into ``self.slope`` (a DG0
+    vector Function); ``self.centre`` holds the cell centroids. Serial meshes only."""
 
     def __init__(self, Q):
         mesh = Q.mesh
@@ -57,8 +65,12 @@ class LimitedSlopes:
         self._inverse = np.linalg.pinv(normal)
 
     def update(self, values):
-        """self.slope = the limited slopes of ``values`` (DG0 dof order of Q)."""
-        self.slope.x.array.reshape(-1, 2)[self._v_dof] = self.slopes(np.asarray(values)[self._q_dof])
+        """self.slope = q = s / a, the relative limited slopes of ``values`` (DG0 dof order of Q); 0 in
+        cells below EMPTY_CELL."""
+        a = np.asarray(values)[self._q_dof]
+        full = a >= EMPTY_CELL
+        q = np.where(full[:, None], self.slopes(a) / np.where(full, a, 1.0)[:, None], 0.0)
+        self.slope.x.array.reshape(-1, 2)[self._v_dof] = q
         self.slope.x.scatter_forward()
 
     def slopes(self, a):

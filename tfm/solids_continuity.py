@@ -27,16 +27,16 @@ from petsc4py import PETSc
 
 
 def reconstructed(alpha, reconstruction, side=None):
-    """alpha + s . (x - x_c) on a facet (one ``side`` of an interior facet, or the boundary), with
-    ``reconstruction`` = (s, x_c) the limited slopes and cell centres of tfm.limited_slopes; alpha
-    itself without one (first-order upwind)."""
+    """alpha (1 + q . (x - x_c)) on a facet (one ``side`` of an interior facet, or the boundary), with
+    ``reconstruction`` = (q, x_c) the relative limited slopes and cell centres of tfm.limited_slopes
+    (lagged; the factor is >= 0); alpha itself without one (first-order upwind)."""
     if reconstruction is None:
         return alpha if side is None else alpha(side)
     slope, centre = reconstruction
     x = ufl.SpatialCoordinate(extract_unique_domain(slope))
     if side is None:
-        return alpha + ufl.dot(slope, x - centre)
-    return alpha(side) + ufl.dot(slope(side), x - centre(side))
+        return alpha * (1.0 + ufl.dot(slope, x - centre))
+    return alpha(side) * (1.0 + ufl.dot(slope(side), x - centre(side)))
 
 
 def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None, reconstruction=None):
