@@ -4,7 +4,10 @@ Observed orders of the fields of `spoutbed verify tfm.production_mms` (P1-P1, PS
 solids upwind viscosity, DG0 upwind transport, backward Euler): in space P1 velocities 2, DG0
 solids fraction 1, PSPG pressure at least 1; in time 1. The gas velocity does not converge in time
 on N = 16 (the difference between the dt and dt/2 solutions stays at 4.3e-3 from T/16 on, with
-SUPG or the upwind viscosity alike): marked as a strict xfail until that is understood.
+SUPG or the upwind viscosity alike): the PSPG parameter tau = alpha/(alpha rho/dt + beta + ...)
+changes with dt (with tau free of dt, measured 2026-12-17, u_g converges at order 1.07 and p at
+1.07; cf. Bochev, Gunzburger & Shadid 2004 on dt-dependent stabilisation). Strict xfail until the
+production tau is changed.
 """
 import pytest
 
@@ -26,7 +29,8 @@ def test_observed_order(records, name):
     assert r["rel_error"] <= r["tolerance"], r
 
 
-@pytest.mark.xfail(strict=True, reason="the gas velocity does not converge in time on N = 16 (docs/tfm.md)")
+@pytest.mark.xfail(strict=True, reason="the gas velocity does not converge in time on N = 16: the PSPG tau "
+                   "depends on dt (docs/tfm.md)")
 def test_gas_velocity_order_in_time(records):
     r = records["u_g order in dt, T/16->T/32"]
     assert r["rel_error"] <= r["tolerance"], r
