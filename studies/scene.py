@@ -125,7 +125,8 @@ class Numerics:
                                     "for the dilute solids of a jet: docs/tfm.md)", rule=r.one_of("upwind-viscosity", "supg"))
     tfm_solids_transport: str = key("upwind", doc="TFM solids-fraction transport: 'upwind' (first order, DG0) or "
                                     "'muscl' (limited linear reconstruction, Barth-Jespersen, lagged slopes; second "
-                                    "order where smooth; serial runs only)", rule=r.one_of("upwind", "muscl"))
+                                    "order where smooth; serial runs only; experimental: its runs of zhao2008-slot "
+                                    "stop within 0.07 s on alpha_s = -1e-10, docs/tfm.md)", rule=r.one_of("upwind", "muscl"))
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())
