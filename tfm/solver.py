@@ -265,6 +265,9 @@ class TFMSolver:
         self.factorisations = 0
         self._problem = _NewtonProblem(residual, self.w, self.bcs, refresh=self._refresh_factor,
                                        facet_blocks=SOLIDS_FLUX_BLOCKS)
+        comm, tdim = mesh.comm, mesh.topology.dim
+        area = comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ufl.dx(domain=mesh))), op=MPI.SUM)
+        self._mean_cell_area = area / comm.allreduce(mesh.topology.index_map(tdim).size_local, op=MPI.SUM)
         self._snes = self._make_snes(newton_rtol, newton_atol, newton_max_it)
         if self.transported_theta:
             self.granular_energy = GranularEnergyStep(self.w, self.w_n, self.theta, self.c, params.closures,
@@ -402,11 +405,6 @@ class TFMSolver:
     def _block_scales(self):
         """Size of one term of each block's equation per row, on a mean cell of area A
         (tfm.block_convergence): momentum rho_s g A, mixture u_in sqrt(A), continuity alpha_max A / dt."""
-        if not hasattr(self, "_mean_cell_area"):
-            comm, tdim = self.mesh.comm, self.mesh.topology.dim
-            area = comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ufl.dx(domain=self.mesh))), op=MPI.SUM)
-            cells = comm.allreduce(self.mesh.topology.index_map(tdim).size_local, op=MPI.SUM)
-            self._mean_cell_area = area / cells
         A, p = self._mean_cell_area, self.params
         momentum = p.particles.rho_s * max(p.gravity, 1.0) * A
         return {"u_g": momentum, "u_s": momentum, "p": max(p.inlet.velocity, 1e-3) * np.sqrt(A),

@@ -348,6 +348,14 @@ def test_compression_adds_pressure_work_and_bulk_viscosity(shear_strip, alpha_s,
     assert theta.mean() == pytest.approx(expected, rel=1e-9)
 
 
+def _sheared_strip(strip, shear=20.0, a=0.3):
+    """(height, shear, alpha_s, steady Theta, bulk balance) of a wall strip in simple shear."""
+    bundle, solver = strip
+    u_s, _ = linear_flow(bundle.height, shear)
+    set_state(solver, a, u_s)
+    return bundle.height, shear, a, steady_theta(solver), energy_balance(a, shear)
+
+
 def test_johnson_jackson_walls_heat_and_cool_the_strip(jj_strip):
     """Simple shear 20 1/s at alpha_s 0.3 between Johnson-Jackson walls: the solids slip past each wall at
     gamma_dot H/2, which produces c_w |u_slip|^2 per wall area, while wall collisions dissipate
@@ -355,12 +363,7 @@ def test_johnson_jackson_walls_heat_and_cool_the_strip(jj_strip):
     Each cell of the strip (area h H/2) has one wall facet (length h), so the steady uniform Theta is
     the root of the bulk balance + (2/H) q_w = 0, which is also the steady energy balance of the
     whole strip (conduction only moves energy inside it)."""
-    bundle, solver = jj_strip
-    height, shear, a = bundle.height, 20.0, 0.3
-    u_s, _ = linear_flow(height, shear)
-    set_state(solver, a, u_s)
-    theta = steady_theta(solver)
-    bulk = energy_balance(a, shear)
+    height, shear, a, theta, bulk = _sheared_strip(jj_strip)
     slip_sq = (shear * height / 2) ** 2
 
     def balance(t):
@@ -379,12 +382,7 @@ def test_front_and_back_walls_heat_and_cool_the_slot(front_back_strip):
     velocity slipping past them; over each cell of the strip the mean of |u_s|^2 = gamma_dot^2 (y - H/2)^2
     is gamma_dot^2 H^2/12 (either triangle). The steady uniform Theta is the root of
     bulk + (2/H) q_w(gamma_dot^2 H^2/4) + (2/D) q_w(gamma_dot^2 H^2/12) = 0 (Johnson & Jackson 1987)."""
-    bundle, solver = front_back_strip
-    height, shear, a = bundle.height, 20.0, 0.3
-    u_s, _ = linear_flow(height, shear)
-    set_state(solver, a, u_s)
-    theta = steady_theta(solver)
-    bulk = energy_balance(a, shear)
+    height, shear, a, theta, bulk = _sheared_strip(front_back_strip)
 
     def wall_flux(t, slip_sq):
         return wall_shear_jj(a, t) * slip_sq - wall_dissipation_jj(a, t)
