@@ -40,7 +40,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 R, RHO, WX, WY = 1e-3, 2380.0, 0.15, 0.015
-PEER = Path(os.environ.get("SPOUTBED_PEERS", "/work/shared/peers")) / "liggghts_bed.sh"
+PEER = Path(os.environ.get("SPOUTBED_PEERS", str(ROOT / "benchmarks" / "peers"))) / "liggghts_bed.sh"
 
 
 def box(n):

@@ -13,7 +13,7 @@ and a math namespace ``ops`` (``coupling.math_ops``): with ``UFL_OPS`` the same 
 UFL expression of the TFM forms, ``jit_law(law)`` compiles it with ``NUMBA_OPS`` into a scalar numba
 function for CFD-DEM (per particle: the drag force on one particle of volume V_p is
 F = beta V_p (u_g - u_s) / alpha_s), and with ``PY_OPS`` it evaluates floats. One formula, one place
-(DESIGN.md).
+(one formula, one place).
 
 The laws are written in their "C_D Re" form (the slip is carried by Re) so that every law is finite
 at zero slip, where the drag tends to its Stokes limit.

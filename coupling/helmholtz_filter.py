@@ -6,7 +6,7 @@ solved for e in CG1 with e_raw given per cell (DG0): find e with
     int e w + L^2 grad e . grad w = int e_raw w     for all CG1 w.
 Taking w = 1 shows int e = int e_raw exactly: the filter conserves the particle volume. Its
 kernel has width about L (the Green's function decays as exp(-r/L)), so L of 2-3 d_p spreads a
-particle over cells as small as one diameter (DESIGN.md; as Lethe and CFDEM smooth their void
+particle over cells as small as one diameter (as Lethe and CFDEM smooth their void
 fraction). The matrix (symmetric positive definite) is assembled and factorised once, by PETSc's
 own sparse Cholesky (a solve costs a quarter of MUMPS's at the ~1,300 dofs of a 4 d_p mesh);
 each call assembles one vector (coupling.fast_assembly in serial runs).

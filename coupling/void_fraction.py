@@ -2,7 +2,7 @@
 
     eps_c = 1 - sum_{p with centre in c} V_p / V_c,    V_c = A_c * depth,
 
-(DESIGN.md numerics). The cell area A_c comes from coupling.particle_locate; the depth is the
+The cell area A_c comes from coupling.particle_locate; the depth is the
 thickness of the pseudo-2D bed. The raw field conserves the particle volume exactly:
 sum_c (1 - eps_c) V_c = sum_p V_p over located particles. ``clip`` bounds the field passed to the gas.
 """

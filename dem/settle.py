@@ -108,7 +108,7 @@ def settle_slot_bed(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0,
                     friction="dshf", mu=0.3, dt=None, depth=0.015, width=0.152, inlet_width=0.009,
                     included_angle_deg=60.0, ke_per_particle=5e-12, seed=1, max_steps=60_000,
                     top_layer=3.0, bottom_skip=0.02, checkpoint_path=None) -> SettleResult:
-    """Insert and settle the zhao2008-slot bed (CASES.md; seed 001 DEM: linear K = 1000 N/m,
+    """Insert and settle the zhao2008-slot bed (Zhao et al. 2008; seed 001 DEM: linear K = 1000 N/m,
     eta = 0.9, friction-dshf) in the V-base column: front/back planes, V sides and verticals as
     extruded segments, a wall across the inlet. Bulk packing between z = bottom_skip and
     (bed height - top_layer d)."""

@@ -1,1 +1,1 @@
-"""Shipped scene files (TOML), one per reference bed in CASES.md."""
+"""Shipped scene files (TOML), one per reference bed (docs/runs, README)."""

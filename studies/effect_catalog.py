@@ -1,6 +1,6 @@
 """Every effect spoutbed knows, declared once with its equation and source.
 
-Seeds are the four papers in ../shared/seeds: 000 Rong & Zhan (2010), 001 the Fluent TFM/DEM
+Seeds are the four source papers: 000 Rong & Zhan (2010), 001 the Fluent TFM/DEM
 comparison of the Zhao (2008) slot bed, 002 the OpenFOAM/CFDEM comparison, 003 Vila et al.
 """
 from . import rules as r
@@ -140,12 +140,12 @@ def _coupling():
                "Zhou et al., J. Fluid Mech. 661 (2010) 482, set I; seed 001 Eq. 5",
                "volume-averaged Navier-Stokes, pressure in the gas only (model B)"),
         Effect("void-fraction-centres", "void-fraction", DEM,
-               "eps_c = 1 - sum_{p in c} V_p / V_c, clipped to [clip_min, 1]", "DESIGN.md numerics",
+               "eps_c = 1 - sum_{p in c} V_p / V_c, clipped to [clip_min, 1]", "volume fraction from particle centres (CFD-DEM practice)",
                "each particle's volume counted in the cell holding its centre",
                (Param("clip_min", "-", 0.3, "lowest void fraction passed to the gas", r.open_interval(0.0, 1.0)),)),
         Effect("void-fraction-smoothed", "void-fraction", DEM,
                "e - L^2 lap e = e_raw (Helmholtz filter), clipped to [clip_min, 1]",
-               "DESIGN.md numerics (as in Lethe and CFDEM smoothing models)",
+               "as in the Lethe and CFDEM smoothing models",
                "centre-based void fraction smoothed over a length of a few particle diameters",
                (Param("length", "d_p", 2.5, "filter length L in particle diameters", r.positive()),
                 Param("clip_min", "-", 0.3, "lowest void fraction passed to the gas", r.open_interval(0.0, 1.0)))),

@@ -17,7 +17,7 @@ All four are solved together (Newton, tfm.solver), so
   (Syamlal 1993; Passalacqua & Fox 2011), stiff beta neither limits dt nor needs under-relaxation;
 - the solids pressure P_s = p_s,kin(alpha_s, Theta^n) + p_fr(alpha_s) is implicit through the new
   volume fraction, whose transport uses the new solids velocity: the packing limit is held by the
-  frictional pressure (DESIGN.md), the discrete analogue of the dP_s/dalpha_s term in the
+  frictional pressure, the discrete analogue of the dP_s/dalpha_s term in the
   alpha equation of Passalacqua & Fox (2011, Sec. 3);
 - the solids continuity is implicit upwind: every interior facet flux leaves one cell and enters
   its neighbour, so the total solids volume changes only by the outlet flux, to round-off, after

@@ -97,7 +97,7 @@ class Particles:
 
 @dataclass(frozen=True)
 class Gas:
-    """Gas: density rho_g (kg/m3), dynamic viscosity mu_g (Pa s). Air by default (CASES.md)."""
+    """Gas: density rho_g (kg/m3), dynamic viscosity mu_g (Pa s). Air by default (seed 001)."""
     rho_g: float = 1.225
     mu_g: float = 1.7894e-5
 

@@ -3,7 +3,7 @@ which solve steps 3-5 monolithically by Newton instead of segregated with partia
 
 This module holds only the plan the solver will follow; the pieces that exist are named.
 Sources: Syamlal, Rogers & O'Brien, MFIX theory guide (1993); Passalacqua & Fox, Powder Technol. 213
-(2011) 174 (the scheme of OpenFOAM's twoPhaseEulerFoam with kinetic theory); DESIGN.md numerics.
+(2011) 174 (the scheme of OpenFOAM's twoPhaseEulerFoam with kinetic theory).
 
 Unknowns per step n -> n+1: alpha_s (DG0), u_g and u_s (P2, or P1 stabilised), p (P1, shared), Theta
 (DG0, or algebraic).

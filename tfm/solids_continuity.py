@@ -2,7 +2,7 @@
 
 d(alpha_s)/dt + div(alpha_s u_s) = 0 (rho_s constant), one value of alpha_s per cell. Tested with
 the cell indicators w of DG0 and integrated by parts, the flux through each interior facet is the
-upwind value times u_s . n, counted once with each sign (DESIGN.md: "DG0 with upwind facet fluxes"):
+upwind value times u_s . n, counted once with each sign (DG0 with upwind facet fluxes):
 
     |K| (alpha_K^(n+1) - alpha_K^n)/dt = - sum_{facets e of K} int_e (u.n_K)^+ alpha_K^n - (u.n_K)^- alpha_nbr^n ds
 
@@ -16,7 +16,7 @@ boundary fluxes (none through walls where u_s . n = 0), to round-off. Each new v
 combination of old ones when the Courant number sum_out int_e (u.n)^+ ds dt / |K| <= 1 and the
 discrete velocity is divergence free, so 0 <= alpha_s <= max alpha_s^n <= alpha_max; where the
 solids velocity converges (a settling bed) the packing limit is held by the frictional pressure in the
-momentum equation, not by this transport step (DESIGN.md).
+momentum equation, not by this transport step.
 """
 import numpy as np
 import ufl

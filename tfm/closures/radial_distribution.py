@@ -5,7 +5,7 @@ G0_CAP_GAP = 1e-3
 """g0 is evaluated at min(alpha_s/alpha_max, 1 - G0_CAP_GAP), so it stays below about
 3/G0_CAP_GAP = 3000 instead of diverging at the packing limit; it is also evaluated at
 max(alpha_s, 0), so a small undershoot of alpha_s cannot produce a NaN from (negative)^(1/3).
-Near packing the frictional pressure, not g0, holds the bed (DESIGN.md)."""
+Near packing the frictional pressure, not g0, holds the bed."""
 
 
 def radial_distribution_lun(alpha_s, alpha_max, cap_gap=G0_CAP_GAP):
