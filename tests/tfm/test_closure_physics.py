@@ -399,16 +399,10 @@ def test_front_and_back_walls_heat_and_cool_the_slot(front_back_strip):
     assert theta.mean() == pytest.approx(expected, rel=1e-9)
 
 
-def test_conduction_relaxes_a_theta_wave_at_the_kinetic_theory_rate():
-    """e = 1 (no dissipation), solids at rest, negligible gas: Theta = T0 [1 + 1e-3 cos(pi (x + L/2)/L)]
-    between adiabatic walls decays as 3/2 alpha_s rho_s dTheta/dt = k d2Theta/dx2, the mode at
-    lambda = k(T0) (pi/L)^2 / (3/2 alpha_s rho_s) (Syamlal k; nonlinear k changes the mode at O(1e-6)).
-    On the 20 cells of 100:1 quadrilaterals the step's two-point flux avg(k) [Theta]/avg(h) has
-    h = sqrt(hx^2 + hy^2) = hx (1 + 5e-5), and its exact decay per backward-Euler step is
-    1/(1 + lambda_h dt) with the cell-centred eigenvalue lambda_h = lambda [sin(pi hx/2L)/(pi hx/2L)]^2
-    (together 0.46 % below exp(-lambda dt) here): the measured rate is compared with that (2e-4)."""
-    length, cells, a, t0 = 0.05, 20, 0.3, 0.01
-    bundle = quad_strip(length, cells, aspect=100)
+def _conduction_rate(bundle, length, cells, a=0.3, t0=0.01, steps=50):
+    """A cosine wave of Theta (amplitude 1e-3 t0) on ``bundle`` with e = 1, solids at rest, a gas of
+    negligible density and viscosity, stepped ``steps`` times with dt = 1/(lambda steps): (solver, t0,
+    measured decay rate, the scheme-exact rate log(1 + lambda_h dt)/dt, the continuum rate lambda)."""
     solver = make_solver(bundle, WallNoSlip(), particles=dataclasses.replace(SCENE.particles, e_ss=1.0),
                          gas=Gas(rho_g=1e-30, mu_g=1e-30))
     set_state(solver, a, lambda x: (0.0 * x[0], 0.0 * x[0]))
@@ -421,7 +415,6 @@ def test_conduction_relaxes_a_theta_wave_at_the_kinetic_theory_rate():
         return np.dot(th - th.mean(), mode) / np.dot(mode, mode)
 
     lam = conductivity_syamlal(a, t0, e=1.0) * (math.pi / length) ** 2 / (1.5 * a * RHO_S)
-    steps = 50
     dt = 1.0 / lam / steps
     solver.c.dt.value = dt
     a0 = amplitude()
@@ -429,8 +422,19 @@ def test_conduction_relaxes_a_theta_wave_at_the_kinetic_theory_rate():
         solver.granular_energy.step()
     rate = -math.log(amplitude() / a0) / (steps * dt)
     half = math.pi * (length / cells) / (2 * length)
-    lam_h = lam * (math.sin(half) / half) ** 2
-    expected = math.log(1.0 + lam_h * dt) / dt
+    return solver, t0, rate, math.log(1.0 + lam * (math.sin(half) / half) ** 2 * dt) / dt, lam
+
+
+def test_conduction_relaxes_a_theta_wave_at_the_kinetic_theory_rate():
+    """e = 1 (no dissipation), solids at rest, negligible gas: Theta = T0 [1 + 1e-3 cos(pi (x + L/2)/L)]
+    between adiabatic walls decays as 3/2 alpha_s rho_s dTheta/dt = k d2Theta/dx2, the mode at
+    lambda = k(T0) (pi/L)^2 / (3/2 alpha_s rho_s) (Syamlal k; nonlinear k changes the mode at O(1e-6)).
+    On the 20 cells of 100:1 quadrilaterals the step's two-point flux avg(k) [Theta] divided by the
+    distance between the cell centres (hx) has the exact decay per backward-Euler step
+    1/(1 + lambda_h dt) with the cell-centred eigenvalue lambda_h = lambda [sin(pi hx/2L)/(pi hx/2L)]^2
+    (together 0.46 % below exp(-lambda dt) here): the measured rate is compared with that (2e-4)."""
+    length, cells = 0.05, 20
+    solver, t0, rate, expected, lam = _conduction_rate(quad_strip(length, cells, aspect=100), length, cells)
     print(f"\nmode rate {rate:.6e} 1/s; scheme-exact {expected:.6e}; continuum {lam:.6e}")
     assert solver.theta.x.array.mean() == pytest.approx(t0, rel=1e-12)  # e = 1: no energy lost
     assert rate == pytest.approx(expected, rel=2e-4)
@@ -440,24 +444,9 @@ def test_conduction_on_the_solvers_triangles_at_the_kinetic_theory_rate():
     """The conduction case on right-angled triangles of aspect 1 (the solver's meshes are triangles),
     20 x 2 squares over L = 0.05 m: expected as above with the cell-centred factor for hx = L/20
     (2 % allowed for the triangles' spatial error, 0.2 % on squares)."""
-    length, cells, a, t0 = 0.05, 20, 0.3, 0.01
+    length, cells = 0.05, 20
     bundle = rectangle_bundle(length, length / 10, cells, 2, diagonal="right")
-    solver = make_solver(bundle, WallNoSlip(), particles=dataclasses.replace(SCENE.particles, e_ss=1.0),
-                         gas=Gas(rho_g=1e-30, mu_g=1e-30))
-    set_state(solver, a, lambda x: (0.0 * x[0], 0.0 * x[0]))
-    x = solver.theta.function_space.tabulate_dof_coordinates()[:, 0]
-    mode = np.cos(np.pi * (x + length / 2) / length)
-    solver.theta.x.array[:] = t0 * (1.0 + 1e-3 * mode)
-    lam = conductivity_syamlal(a, t0, e=1.0) * (math.pi / length) ** 2 / (1.5 * a * RHO_S)
-    steps = 50
-    dt = 1.0 / lam / steps
-    solver.c.dt.value = dt
-    a0 = np.dot(solver.theta.x.array - t0, mode)
-    for _ in range(steps):
-        solver.granular_energy.step()
-    rate = -math.log(np.dot(solver.theta.x.array - solver.theta.x.array.mean(), mode) / a0) / (steps * dt)
-    half = math.pi * (length / cells) / (2 * length)
-    expected = math.log(1.0 + lam * (math.sin(half) / half) ** 2 * dt) / dt
+    _, _, rate, expected, _ = _conduction_rate(bundle, length, cells)
     print(f"\ntriangles: mode rate {rate:.6e} 1/s, expected {expected:.6e} (ratio {rate / expected:.4f})")
     assert rate == pytest.approx(expected, rel=0.02)
 
