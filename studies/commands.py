@@ -148,7 +148,8 @@ def cmd_compare(args):
     command = "spoutbed compare " + " ".join(shlex.quote(a) for a in argv)
     from .driver.folder import locked
     with locked(_refuse_existing_file(args.out)):
-        paths = compare(args.runs, args.data, args.out, at=args.at, command=command)
+        paths = compare(args.runs, args.data, args.out, at=args.at, command=command,
+                        warn=lambda line: print(f"spoutbed: warning: {line}", file=sys.stderr))
     print(f"wrote {len(paths)} files into {args.out}: " + ", ".join(p.name for p in paths))
 
 

@@ -27,6 +27,10 @@ between meshes stand out of that noise.
 
 Refusals (SceneError, exit 2, nothing written): a folder without a readable result.nc, runs of
 different geometries, a dataset measured in another bed, a height outside the averaging grid.
+Flags (the ``flags`` column of table.csv and one warning line, studies.comparability): runs whose
+beds or averaging windows differ, a bed other than the data's, a window too short for measurements.
+Measured points outside a run's profile are counted (``points used`` columns, one warning line) and
+an error is left out when too few remain (metrics.enough_points).
 Every output is rendered in memory first and then written file by file through a temporary name.
 """
 import json
@@ -35,7 +39,7 @@ import pathlib
 
 import numpy as np
 
-from . import atomic, experiment, figures, metrics, profiles, runs, tables
+from . import atomic, comparability, experiment, figures, metrics, profiles, runs, tables
 from .errors import SceneError
 from .result_jackknife import batch_count, derived_with_error
 from .figures import Panel, Series
@@ -113,11 +117,18 @@ def model_profile(ds, prof):
 
 
 def profile_errors(ds, prof) -> dict:
-    """RMSE (units of the profile), NRMSE by the measured range (-) and peak error (-) of one profile."""
+    """RMSE (units of the profile), NRMSE by the measured range (-) and peak error (-) of one profile,
+    and the number of measured points they use ("points": those inside the run's profile, not above
+    its solids nor beyond its outermost cell centre); the errors are NaN when these points are too
+    few (metrics.enough_points: fewer than metrics.MIN_POINTS or than metrics.MIN_FRACTION of the
+    points given)."""
     xm, ym = model_profile(ds, prof)
+    used = metrics.points_used(xm, ym, prof.coord, prof.values)
+    if not metrics.enough_points(used, prof.coord.size):
+        return {"rmse": math.nan, "nrmse": math.nan, "peak": math.nan, "points": used}
     return {"rmse": metrics.rmse(xm, ym, prof.coord, prof.values),
             "nrmse": metrics.nrmse(xm, ym, prof.coord, prof.values, "range"),
-            "peak": metrics.peak_error(metrics.model_on_points(xm, ym, prof.coord), prof.values)}
+            "peak": metrics.peak_error(metrics.model_on_points(xm, ym, prof.coord), prof.values), "points": used}
 
 
 def characteristics(ds, data) -> dict:
@@ -131,7 +142,7 @@ def characteristics(ds, data) -> dict:
         for prof in d.profiles:
             e = profile_errors(ds, prof)
             row[f"rmse:{prof.name}"], row[f"nrmse:{prof.name}"] = e["rmse"], e["nrmse"]
-            row[f"peak:{prof.name}"] = e["peak"]
+            row[f"peak:{prof.name}"], row[f"points:{prof.name}"] = e["peak"], e["points"]
             nrmses.append(e["nrmse"])
         for key, value in (("fountain_height", fh), ("max_velocity", vmax)):
             ref = experiment.experimental_reference(d, ds.attrs["scene_name"], key)
@@ -238,15 +249,38 @@ def table_columns(data):
     for d in data:
         for p in d.profiles:
             cols += [C(f"nrmse:{p.name}", f"NRMSE {p.name}", "-", ".3f"),
-                     C(f"rmse:{p.name}", f"RMSE {p.name}", p.units, ".3g")]
+                     C(f"rmse:{p.name}", f"RMSE {p.name}", p.units, ".3g"),
+                     C(f"points:{p.name}", f"points used {p.name} (of {p.coord.size})")]
     cols += [C("fountain_height", "fountain height", "m", ".4f"),
              C("fountain_height_se", "standard error", "m", ".2g"),
              C("fountain_height_error", "fountain height error", "-", "+.3f"),
              C("max_velocity", "maximum spout velocity", "m/s", ".3f"),
              C("max_velocity_se", "standard error", "m/s", ".2g"),
              C("z_max_velocity", "height of maximum velocity", "m", ".4f"),
-             C("max_velocity_error", "maximum velocity error", "-", "+.3f"), C("run", "run folder")]
+             C("max_velocity_error", "maximum velocity error", "-", "+.3f"),
+             C("flags", "flags: differences in bed, window or data (studies/comparability.py)"),
+             C("run", "run folder")]
     return cols
+
+
+def points_warning(labels, rows, data):
+    """The one warning line for measured points that lie outside runs' profiles, or None: per run,
+    each profile with fewer points used than given, and whether its error was left out."""
+    parts = []
+    for lab, row in zip(labels, rows):
+        short = []
+        for p in (p for d in data for p in d.profiles):
+            used = row.get(f"points:{p.name}", p.coord.size)
+            if used < p.coord.size:
+                kept = "" if metrics.enough_points(used, p.coord.size) else (
+                    f", no error: fewer than {metrics.MIN_POINTS} or than {metrics.MIN_FRACTION:g} of the points")
+                short.append(f"{p.name} {used} of {p.coord.size}{kept}")
+        if short:
+            parts.append(f"{lab}: " + "; ".join(short))
+    if not parts:
+        return None
+    return ("measured points outside the runs' profiles (above their solids or beyond their outermost cells) "
+            "are left out of the errors (points used columns of table.csv): " + " | ".join(parts))
 
 
 GCI_COLUMNS = [tables.Column("model", "model"), tables.Column("quantity", "quantity"),
@@ -494,10 +528,18 @@ def fields_figures(loaded, labels):
 
 # ---- the command ---------------------------------------------------------------------------------
 
-def build(loaded, data, heights, command=""):
-    """{file name: bytes} of every output, and the index; nothing is written here."""
+def build(loaded, data, heights, command="", warn=None):
+    """{file name: bytes} of every output, and the index; nothing is written here. The warnings (runs
+    not comparable as they stand, measured points left out) go to ``warn`` one line each and into
+    index.json."""
     labels = _labels(loaded)
     rows = [summary(r, data) for r in loaded]
+    run_flags = comparability.flags(loaded, data)
+    for row, f in zip(rows, run_flags):
+        row["flags"] = "; ".join(f) or None
+    warnings = [w for w in (comparability.warning(labels, run_flags), points_warning(labels, rows, data)) if w]
+    for line in warnings:
+        (warn or (lambda _: None))(line)
     figs = {**axial_figures(loaded, labels, data), **radial_figures(loaded, labels, data, heights),
             **mesh_figure(loaded, labels), **theta_figure(loaded, labels), **cost_figure(labels, rows),
             **fields_figures(loaded, labels)}
@@ -528,13 +570,15 @@ def build(loaded, data, heights, command=""):
         index_tables.append({"file": name, "caption": f"Profiles on the spout axis of {labels[k]}: vertical "
                              "solids velocity, solids hold-up and (when present) granular temperature."})
     index = {"command": command, "runs": [str(r.path) for r in loaded], "data": [d.name for d in data],
+             "warnings": warnings,
              "figures": [{"file": n, "caption": c} for n, (_, c) in figs.items()], "tables": index_tables}
     out["index.json"] = (json.dumps(index, indent=2) + "\n").encode()
     return out
 
 
-def compare(run_dirs, data_refs=(), out=".", at=(), command=""):
-    """Check every input, render every output, then write them into `out`; returns the paths."""
+def compare(run_dirs, data_refs=(), out=".", at=(), command="", warn=None):
+    """Check every input, render every output, then write them into `out`; returns the paths.
+    ``warn(line)`` receives each warning (build)."""
     out = pathlib.Path(out)
     if out.exists() and not out.is_dir():
         raise SceneError("--out", "must be a folder, not a file", str(out))
@@ -543,7 +587,7 @@ def compare(run_dirs, data_refs=(), out=".", at=(), command=""):
     data = [experiment.load(ref) for ref in data_refs]
     check_data(data, loaded)
     heights = radial_heights(data, at, loaded[0].ds)
-    outputs = build(loaded, data, heights, command)
+    outputs = build(loaded, data, heights, command, warn)
     written = []
     for name, blob in outputs.items():
         with atomic.atomic_path(out / name) as tmp:

@@ -63,7 +63,7 @@ def run_demo(out, user_overrides=(), stream=sys.stderr):
     progress.step(5, total, "compare: TFM against CFD-DEM against the reported measurements", stream)
     written = compare([out / "dem", out / "tfm"], ["seed-reported"], out / "compare",
                       command=f"spoutbed compare {out / 'dem'} {out / 'tfm'} --data seed-reported --out "
-                              f"{out / 'compare'}")
+                              f"{out / 'compare'}", warn=lambda line: log(f"warning: {line}"))
     table = out / "compare" / "table.md"
     if table.exists():
         print(table.read_text())
@@ -72,7 +72,7 @@ def run_demo(out, user_overrides=(), stream=sys.stderr):
         progress.step(6, total, "reference: the committed zhao2008-slot runs (docs/runs), compared", stream)
         compare([REFERENCE / run for run in REFERENCE_RUNS], ["seed-reported"], out / "reference",
                 command="spoutbed compare " + " ".join(f"docs/runs/{r}" for r in REFERENCE_RUNS)
-                        + f" --data seed-reported --out {out / 'reference'}")
+                        + f" --data seed-reported --out {out / 'reference'}", warn=lambda line: log(f"warning: {line}"))
         also = [(REFERENCE_HEADING, REFERENCE_NOTE, out / "reference")]
     else:
         log("the committed reference runs (docs/runs) are not beside this installation; the report shows the demo only")

@@ -5,6 +5,9 @@ Against experiment (each a plain number; relative errors are fractions, not per 
   points; NRMSE normalised by the range of the measurements (or their mean or maximum).
 - `relative_error`, `peak_error`: (model - measured) / |measured|, for the fountain height and the
   maximum spout velocity that seed 001 section 4.2 compares.
+- `points_used`, `enough_points`: how many measured points lie inside the model's profile (a point
+  above the bed's solids or beyond the outermost cell centre has no model value), and whether they
+  are enough for an error: at least MIN_POINTS and at least MIN_FRACTION of the points given.
 
 Against the finest mesh (three meshes, h1 < h2 < h3): the observed order p, Richardson extrapolation
 and Roache's grid convergence index, in the form of the ASME procedure (Celik, Ghia, Roache, Freitas,
@@ -31,6 +34,26 @@ def model_on_points(x_model, y_model, x_points):
     xp = np.asarray(x_points, float)
     out = np.interp(xp, xm, ym) if xm.size else np.full(xp.shape, np.nan)
     return np.where((xp >= xm[0]) & (xp <= xm[-1]), out, np.nan) if xm.size else out
+
+
+MIN_POINTS = 2
+"""The fewest measured points an error is computed from: the fewest a data file may hold
+(docs/data-format.md) and the fewest whose range normalises an NRMSE."""
+MIN_FRACTION = 0.5
+"""The smallest share of a profile's measured points that must lie inside the model's profile for
+an error of that profile: fewer, and the error would speak for a part of the profile only."""
+
+
+def points_used(x_model, y_model, x_exp, y_exp) -> int:
+    """How many measured points the errors use: finite, inside the model's range, with a finite
+    model value there (the points `rmse` and `nrmse` average over)."""
+    return int(_pairs(x_model, y_model, x_exp, y_exp)[0].size)
+
+
+def enough_points(used: int, given: int) -> bool:
+    """True when ``used`` of ``given`` measured points may carry an error: used >= MIN_POINTS and
+    used >= MIN_FRACTION given."""
+    return used >= MIN_POINTS and used >= MIN_FRACTION * given
 
 
 def _pairs(x_model, y_model, x_exp, y_exp):

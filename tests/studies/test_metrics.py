@@ -85,3 +85,12 @@ def test_gci_needs_three_distinct_meshes():
     with pytest.raises(ValueError):
         metrics.gci(1.0, 1.1, 1.2, 1.0, 1.0, 2.0)
     assert math.isnan(metrics.gci(1.0, 1.0, 1.2, 1.0, 2.0, 4.0).order)
+
+
+def test_points_used_and_the_minimum_for_an_error():
+    """Model on [0, 4], NaN at x = 2: of the points 1, 2, 3, 5 the ones at 2 (NaN bracket) and 5
+    (beyond 4) have no model value, 2 of 4 used; 2 of 4 meet MIN_POINTS = 2 and half of 4, 1 of 4
+    and 2 of 5 do not."""
+    assert metrics.points_used([0, 1, 2, 3, 4], [0, 1, np.nan, 3, 4], [1, 2, 3, 5], [1, 1, 1, 1]) == 2
+    assert (metrics.MIN_POINTS, metrics.MIN_FRACTION) == (2, 0.5)
+    assert metrics.enough_points(2, 4) and not metrics.enough_points(1, 4) and not metrics.enough_points(2, 5)
