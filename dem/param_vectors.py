@@ -8,16 +8,31 @@ import numpy as np
 
 from dem.contact_hertz import exact_damping_coefficient, liggghts_damping_coefficient
 from dem.contact_linear import linear_damping_factor
+from dem.damping_calibration import calibrated_damping_factor
 from dem.params import (CoulombFriction, DEMConfig, FrictionDSHF, GranularHooke, HertzMindlin,
                         LinearSpringDashpot)
 
 SIZE = 16
 
 
-def _law(law, wall: bool) -> list:
+def linear_damping(law: LinearSpringDashpot, wall: bool, dt: float, masses) -> float:
+    """g of gamma = g sqrt(m12 K): seed 001 Eq. 16, or (damping_calibration "discrete") the g whose
+    velocity-Verlet collision at this dt has restitution eta, for the pair of two particles of the
+    median mass m (m12 = m/2; wall: m12 = m)."""
+    k, eta = (law.stiffness_wall, law.restitution_wall) if wall else (law.stiffness, law.restitution)
+    g = linear_damping_factor(eta)
+    if law.damping_calibration == "continuous":
+        return g
+    m = float(np.median(masses))
+    m12 = m if wall else 0.5 * m
+    return calibrated_damping_factor(eta, dt * math.sqrt(k / m12), g)
+
+
+def _law(law, wall: bool, config: DEMConfig) -> list:
     if isinstance(law, LinearSpringDashpot):
-        k, eta = (law.stiffness_wall, law.restitution_wall) if wall else (law.stiffness, law.restitution)
-        return [k, linear_damping_factor(eta), law.tangential_stiffness_ratio, law.tangential_damping_ratio, 0.0]
+        k = law.stiffness_wall if wall else law.stiffness
+        g = linear_damping(law, wall, config.dt, config.masses())
+        return [k, g, law.tangential_stiffness_ratio, law.tangential_damping_ratio, 0.0]
     if isinstance(law, GranularHooke):
         sfx = "_wall" if wall else ""
         return [getattr(law, "k_n" + sfx), getattr(law, "k_t" + sfx), getattr(law, "gamma_n" + sfx),
@@ -46,7 +61,7 @@ def pack(config: DEMConfig) -> tuple[np.ndarray, np.ndarray]:
     out = []
     for wall in (False, True):
         vec = np.zeros(SIZE)
-        vec[0:5] = _law(config.contact, wall)
+        vec[0:5] = _law(config.contact, wall, config)
         vec[5:11] = _friction(config.friction, wall)
         if config.rolling is not None:
             vec[11] = config.rolling.mu_r_wall if wall else config.rolling.mu_r

@@ -76,6 +76,11 @@ class LinearSpringDashpot:
     m12 = m). Tangential spring (used only with CoulombFriction): k_t = tangential_stiffness_ratio K,
     gamma_t = tangential_damping_ratio gamma (seed 001 gives no tangential spring; 2/7 makes the
     tangential and normal periods equal for solid spheres).
+
+    damping_calibration: "discrete" (default) takes g of gamma = g sqrt(m12 K) such that the
+    velocity-Verlet collision at the configuration's dt has restitution eta (mean over entry
+    phases; dem/damping_calibration.py), for the pair of two particles of the median mass (the wall
+    value: one such particle); "continuous" keeps Eq. 16's g, exact only as dt -> 0.
     """
     stiffness: float
     restitution: float
@@ -83,6 +88,7 @@ class LinearSpringDashpot:
     restitution_wall: Optional[float] = None
     tangential_stiffness_ratio: float = 2.0 / 7.0
     tangential_damping_ratio: float = 1.0
+    damping_calibration: str = "discrete"
 
     def __post_init__(self):
         if self.stiffness_wall is None:
@@ -92,6 +98,8 @@ class LinearSpringDashpot:
         _positive(self, "stiffness", "stiffness_wall", "tangential_stiffness_ratio")
         _non_negative(self, "tangential_damping_ratio")
         _restitution(self, "restitution", "restitution_wall")
+        if self.damping_calibration not in ("discrete", "continuous"):
+            _fail(self, "damping_calibration", "must be 'discrete' or 'continuous'", self.damping_calibration)
 
     @staticmethod
     def f_loss(eta: float) -> float:

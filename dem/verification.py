@@ -162,7 +162,13 @@ def packing_fraction(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0
             record("slot_bed_height", res.bed_height, 0.10, "m", "static bed height (seed 001: 0.10 m)")]
 
 
+from dem import verification_chung_ooi as chung_ooi  # noqa: E402  (it imports record from here)
+
 CASES = {
+    "chung_ooi": chung_ooi.benchmark_set,
+    "chung_ooi_elastic_normal": chung_ooi.elastic_normal,
+    "chung_ooi_damped_normal": chung_ooi.damped_normal,
+    "chung_ooi_oblique_wall": chung_ooi.oblique_wall_angles,
     "restitution_linear": restitution_linear,
     "restitution_hertz": restitution_hertz,
     "hertz_contact_duration": hertz_contact_duration,

@@ -1,0 +1,287 @@
+"""The benchmark impacts of Chung & Ooi (2011, Granular Matter 13:643) as DEM verification cases.
+
+Every expected value is computed here from the published formula, never taken from the engine:
+Hertz theory for the elastic normal impacts (Johnson 1985: t_c = 2.87 (m*^2/(R* E*^2 v))^(1/5),
+delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), F_max = 4/3 E* sqrt(R*) delta_max^(3/2)), the
+harmonic oscillator for the linear law (t_c = pi sqrt(m*/K), delta_max = v sqrt(m*/K), F_max =
+K delta_max), the damped oscillator for the restitution (e = exp(-pi zeta/sqrt(1 - zeta^2)),
+zeta = gamma/(2 sqrt(m* K))), rigid-body impulse balance for the oblique impacts that slide
+throughout (Maw, Barber & Fawcett 1976; Thornton's sliding branch: the tangential impulse is
+mu (1 + e) m* v_n) and, for the impacts that stick, an independent fine-step integration of the
+Hertz-Mindlin law as the engine documents it (dem/oblique_reference.py).
+
+Material sets are those of Chung & Ooi's Tests 1-4: glass and limestone spheres of R = 10 mm at
+10 m/s each (Test 1), aluminium and magnesium alloy spheres of R = 0.1 m at 0.2 m/s on a plane
+(Test 2), aluminium oxide spheres of R = 2.5 mm at 3.9 m/s, mu = 0.092 (Tests 3-4). The plane is
+1000 times stiffer than the sphere (as in YADE's implementation of the tests); the expected values
+use that plane's modulus in E*. The engine has one particle material, so "different material" in
+the two-sphere cases is a different density (Chung & Ooi's Tests 8-9 use one material).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from dem.engine import Simulation
+from dem.params import CoulombFriction, DEMConfig, GranularHooke, HertzMindlin, LinearSpringDashpot, Walls
+from dem.verification import record
+from dem.walls import plane
+
+MATERIALS = {  # E (Pa), nu, rho (kg/m3): Chung & Ooi (2011) Tables 1-4
+    "glass": (4.8e10, 0.20, 2800.0),
+    "limestone": (2.0e10, 0.25, 2500.0),
+    "aluminium_alloy": (7.0e10, 0.30, 2699.0),
+    "magnesium_alloy": (4.0e10, 0.35, 1800.0),
+    "aluminium_oxide": (3.8e11, 0.23, 4000.0),
+}
+WALL_STIFFER = 1000.0
+"""The plane's Young's modulus over the sphere's (a rigid plane, as YADE models the tests)."""
+
+
+def sphere_mass(radius, density):
+    return density * 4.0 / 3.0 * math.pi * radius ** 3
+
+
+def hertz_modulus(e1, nu1, e2, nu2):
+    """Hertz: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (Johnson 1985)."""
+    return 1.0 / ((1.0 - nu1 ** 2) / e1 + (1.0 - nu2 ** 2) / e2)
+
+
+def hertz_impact(m_star, r_star, e_star, v):
+    """Elastic Hertz impact at approach speed v (Johnson 1985, Sec. 11.4; as Chung & Ooi 2011 use it):
+    (contact duration 2.87 (m*^2/(R* E*^2 v))^(1/5), delta_max, F_max)."""
+    t_c = 2.87 * (m_star ** 2 / (r_star * e_star ** 2 * v)) ** 0.2
+    delta = (15.0 * m_star * v ** 2 / (16.0 * e_star * math.sqrt(r_star))) ** 0.4
+    return t_c, delta, 4.0 / 3.0 * e_star * math.sqrt(r_star) * delta ** 1.5
+
+
+def linear_impact(m_star, k, v):
+    """Undamped linear spring: (pi sqrt(m*/K), v sqrt(m*/K), K v sqrt(m*/K))."""
+    w = math.sqrt(k / m_star)
+    return math.pi / w, v / w, k * v / w
+
+
+def damped_restitution(gamma, m_star, k):
+    """Linear spring-dashpot: e = exp(-pi zeta/sqrt(1 - zeta^2)), zeta = gamma/(2 sqrt(m* K))."""
+    zeta = gamma / (2.0 * math.sqrt(m_star * k))
+    return math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta ** 2))
+
+
+# ----------------------------------------------------------------------------- the impacts
+def _config(radii, density, contact, dt, friction=None, wall=False):
+    planes = plane((0, 0, 0), (0, 0, 1))[None, :] if wall else np.zeros((0, 6))
+    walls = Walls(planes=planes, domain_min=(-10, -10, -10), domain_max=(10, 10, 10))
+    return DEMConfig(radii=np.asarray(radii, float), density=density, contact=contact, dt=dt, gravity=(0, 0, 0),
+                     friction=friction, walls=walls, max_dt_fraction=0.5, skin=0.5 * float(min(radii)))
+
+
+def impact(contact, radii, density, v_n, dt, wall=False, phase=0.5, v_t=0.0, spin=(0.0, 0.0), friction=None):
+    """One impact along z: sphere 0 onto the plane z = 0 (wall) or onto sphere 1 above it (each
+    moving at v_n/2 along z, sphere 0 at +v_t/2 and sphere 1 at -v_t/2 along x). The first step in
+    overlap has overlap phase v_n dt. spin: initial angular velocities about y (rad/s).
+    Returns dict: sim, duration (steps in overlap times dt), delta_max, force_max (sampled at the
+    steps), v_n_after (separation speed), and the final velocities."""
+    r = np.asarray(radii, float)
+    gap = (3.0 - phase) * v_n * dt
+    if wall:
+        x = np.array([[0.0, 0.0, r[0] + gap]])
+        v = np.array([[v_t, 0.0, -v_n]])
+        w = np.array([[0.0, spin[0], 0.0]])
+    else:
+        x = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, r[0] + r[1] + gap]])
+        v = np.array([[0.5 * v_t, 0.0, 0.5 * v_n], [-0.5 * v_t, 0.0, -0.5 * v_n]])
+        w = np.array([[0.0, spin[0], 0.0], [0.0, spin[1], 0.0]])
+    sim = Simulation(_config(r, density, contact, dt, friction, wall), x, v, w)
+    steps, delta_max, force_max = 0, 0.0, 0.0
+    for _ in range(100000):
+        sim.run(1)
+        delta = r[0] - sim.x[0, 2] if wall else r[0] + r[1] - (sim.x[1, 2] - sim.x[0, 2])
+        if delta > 0.0:
+            steps += 1
+            delta_max = max(delta_max, delta)
+            force_max = max(force_max, abs(sim.f[0, 2]))
+        elif steps:
+            break
+    v_after = sim.v[0, 2] if wall else sim.v[1, 2] - sim.v[0, 2]
+    return {"sim": sim, "duration": steps * dt, "delta_max": delta_max, "force_max": force_max,
+            "v_n_after": float(v_after)}
+
+
+def _hertz_law(material, restitution=1.0):
+    e, nu, _ = MATERIALS[material]
+    return HertzMindlin(youngs_modulus=e, poisson=nu, restitution=restitution,
+                        youngs_modulus_wall=WALL_STIFFER * e, poisson_wall=nu)
+
+
+def _pair(radii, density, wall):
+    """(m*, R*) of the impact: the sphere alone against the wall, else the two spheres."""
+    dens = np.broadcast_to(np.asarray(density, float), (len(radii),))
+    m = [sphere_mass(r, d) for r, d in zip(radii, dens)]
+    if wall:
+        return m[0], radii[0]
+    return m[0] * m[1] / (m[0] + m[1]), radii[0] * radii[1] / (radii[0] + radii[1])
+
+
+def _elastic_records(tag, got, expected, tolerance):
+    names = (("contact_duration", "s"), ("max_overlap", "m"), ("max_normal_force", "N"))
+    return [record(f"{tag}: {name}", got[key], want, unit, tolerance=tolerance)
+            for (name, unit), key, want in zip(names, ("duration", "delta_max", "force_max"), expected)]
+
+
+def elastic_normal(law="hertz", material="glass", radius=0.010, radius_2=None, density_2=None, speed=20.0,
+                   stiffness=1e7, wall=False, steps_per_contact=200):
+    """Chung & Ooi Tests 1-2 (and 8-9 with radius_2, density_2): elastic normal impact of two spheres
+    (relative speed ``speed``) or of a sphere on a plane (wall=True): contact duration, largest
+    overlap and largest normal force against Hertz theory (law 'hertz') or the harmonic oscillator
+    (law 'linear', stiffness K); 1 %, the duration to one step (2 % tolerance at 100 steps)."""
+    e_mod, nu, rho = MATERIALS[material]
+    radii = [radius] if wall else [radius, radius if radius_2 is None else radius_2]
+    density = rho if (wall or density_2 is None) else np.array([rho, density_2])
+    m_star, r_star = _pair(radii, density, wall)
+    if law == "hertz":
+        contact = _hertz_law(material)
+        e_star = hertz_modulus(e_mod, nu, WALL_STIFFER * e_mod if wall else e_mod, nu)
+        expected = hertz_impact(m_star, r_star, e_star, speed)
+    elif law == "linear":
+        contact = LinearSpringDashpot(stiffness=stiffness, restitution=1.0)
+        expected = linear_impact(m_star, stiffness, speed)
+    else:
+        raise ValueError(f"law must be 'hertz' or 'linear' (got {law!r})")
+    dt = expected[0] / steps_per_contact
+    got = impact(contact, radii, density, speed, dt, wall=wall)
+    tag = f"{law} {material} {'sphere-plane' if wall else 'sphere-sphere'}"
+    recs = _elastic_records(tag, got, expected, 0.01)
+    recs[0]["tolerance"] = max(0.01, 2.0 / steps_per_contact)
+    recs.append(record(f"{tag}: restitution (elastic)", got["v_n_after"] / speed, 1.0, "-", tolerance=0.01))
+    return recs
+
+
+def _restitution_law(law, restitution, material, m_star, stiffness):
+    """The contact law of the damped impact and the restitution it promises, the latter computed from
+    the law's constants (Hooke: the damped oscillator of its gamma_n; the others: the given e)."""
+    e_mod, nu, _ = MATERIALS[material]
+    if law == "hertz":
+        return HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=restitution), restitution
+    if law == "linear":
+        return LinearSpringDashpot(stiffness=stiffness, restitution=restitution), restitution
+    if law == "hooke":
+        ln = math.log(restitution)
+        gamma = -2.0 * ln * math.sqrt(m_star * stiffness) / math.sqrt(math.pi ** 2 + ln ** 2)
+        law_ = GranularHooke(k_n=stiffness, k_t=2.0 / 7.0 * stiffness, gamma_n=gamma, gamma_t=0.0)
+        return law_, damped_restitution(gamma, m_star, stiffness)
+    raise ValueError(f"law must be 'linear', 'hooke' or 'hertz' (got {law!r})")
+
+
+def damped_normal(law="linear", restitution=0.9, material="aluminium_oxide", radius=0.0025, speed=3.9,
+                  stiffness=1e7, steps_per_contact=9, phases=64):
+    """Chung & Ooi Test 3: normal impact of two equal spheres with damping; the restitution, averaged
+    over ``phases`` entry phases (the first overlap at (k + 1/2)/phases of a step's travel), against the
+    target e (1 %); the smallest and largest single impact are reported beside it with the same 1 %.
+    steps_per_contact: of the undamped contact (9 and 20 in the shipped scenes)."""
+    _, _, rho = MATERIALS[material]
+    m_star, r_star = _pair([radius, radius], rho, False)
+    contact, target = _restitution_law(law, restitution, material, m_star, stiffness)
+    if law == "hertz":
+        e_star = hertz_modulus(contact.youngs_modulus, contact.poisson, contact.youngs_modulus, contact.poisson)
+        t_c = hertz_impact(m_star, r_star, e_star, speed)[0]
+    else:
+        t_c = linear_impact(m_star, stiffness, speed)[0]
+    dt = t_c / steps_per_contact
+    e = [impact(contact, [radius, radius], rho, speed, dt, phase=(k + 0.5) / phases)["v_n_after"] / speed
+         for k in range(phases)]
+    tag = f"{law} e={restitution:g} at {steps_per_contact:g} steps/contact"
+    return [record(f"{tag}: mean restitution", np.mean(e), target, "-", tolerance=0.01),
+            record(f"{tag}: smallest single", min(e), target, "-", tolerance=0.01),
+            record(f"{tag}: largest single", max(e), target, "-", tolerance=0.01)]
+
+
+# ----------------------------------------------------------------------------- oblique impacts
+def mindlin_modulus(e1, nu1, e2, nu2):
+    """Mindlin: 1/G* = 2(2 - nu1)(1 + nu1)/E1 + 2(2 - nu2)(1 + nu2)/E2 (Di Renzo & Di Maio 2004)."""
+    return 1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / e1 + 2.0 * (2.0 - nu2) * (1.0 + nu2) / e2)
+
+
+def normalised_incidence(nu, mu, v_t, v_n):
+    """Maw, Barber & Fawcett (1976): psi_1 = 2(1 - nu)/(2 - nu) v_t/(mu v_n); the contact slides from
+    its start when psi_1 > 1 and throughout (a sphere on a plane) when psi_1 >= 4 chi - 1,
+    chi = (1 - nu)/(2 - nu) (1 + m r^2/I) = 3.5 (1 - nu)/(2 - nu)."""
+    return 2.0 * (1.0 - nu) / (2.0 - nu) * v_t / (mu * v_n)
+
+
+def sliding_rebound(m, r, mu, e, v_n, v_t):
+    """Impulse balance of an impact that slides throughout (Maw et al. 1976, Thornton's sliding
+    branch): tangential impulse mu (1 + e) m v_n against the slip; solid sphere I = 2/5 m r^2.
+    Returns (v_x after, w_y after, contact-point velocity after)."""
+    j = mu * (1.0 + e) * m * v_n
+    vx = v_t - j / m
+    wy = j * r / (0.4 * m * r * r)
+    return vx, wy, vx - r * wy
+
+
+def _oblique_records(tag, vx, wy, vz, want_vx, want_wy, v_t, r, tolerance=0.01):
+    theta = math.degrees(math.atan2(vx - r * wy, vz))
+    return [record(f"{tag}: tangential restitution", vx / v_t, want_vx / v_t, "-", tolerance=tolerance),
+            record(f"{tag}: angular velocity", wy, want_wy, "rad/s", tolerance=tolerance),
+            record(f"{tag}: rebound angle", theta, math.degrees(math.atan2(want_vx - r * want_wy, vz)), "deg",
+                   tolerance=tolerance)]
+
+
+def oblique_wall(angle=45.0, material="aluminium_oxide", radius=0.0025, speed=3.9, mu=0.092, restitution=1.0,
+                 steps_per_contact=20):
+    """Chung & Ooi Test 4: oblique impact of a sphere on a plane at incident angle ``angle`` (deg from the
+    normal, resultant speed ``speed``), Hertz-Mindlin with the Coulomb history spring: tangential
+    restitution v_x2/v_x1, angular velocity and contact-patch rebound angle; 1 %. Expected: the
+    fine-step integration of the same law (dem/oblique_reference.py; where the impact sticks the
+    Mindlin stiffness decides) and, where psi_1 >= 4 chi - 1, the sliding impulse balance (Maw et
+    al. 1976)."""
+    e_mod, nu, rho = MATERIALS[material]
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=restitution,
+                       youngs_modulus_wall=WALL_STIFFER * e_mod, poisson_wall=nu)
+    v_n, v_t = speed * math.cos(math.radians(angle)), speed * math.sin(math.radians(angle))
+    m = sphere_mass(radius, rho)
+    e_star = hertz_modulus(e_mod, nu, WALL_STIFFER * e_mod, nu)
+    dt = hertz_impact(m, radius, e_star, v_n)[0] / steps_per_contact
+    got = impact(law, [radius], rho, v_n, dt, wall=True, v_t=v_t, friction=CoulombFriction(mu))
+    sim = got["sim"]
+    psi = normalised_incidence(nu, mu, v_t, v_n)
+    chi = 3.5 * (1.0 - nu) / (2.0 - nu)
+    tag = f"{material} {angle:g} deg (psi_1 {psi:.3g}) {steps_per_contact:g} steps"
+    from dem.contact_hertz import exact_damping_coefficient
+    from dem.oblique_reference import oblique_wall_impact
+    g_star = mindlin_modulus(e_mod, nu, WALL_STIFFER * e_mod, nu)
+    c = exact_damping_coefficient(restitution)
+    ref_vx, ref_wy, _ = oblique_wall_impact(m, radius, e_star, g_star, mu, v_n, v_t, dt, c)
+    recs = _oblique_records(tag + " vs fine step", sim.v[0, 0], sim.w[0, 1], sim.v[0, 2], ref_vx, ref_wy, v_t,
+                            radius)
+    if psi >= 4.0 * chi - 1.0:
+        want_vx, want_wy, _ = sliding_rebound(m, radius, mu, restitution, v_n, v_t)
+        recs += _oblique_records(tag + " vs sliding", sim.v[0, 0], sim.w[0, 1], sim.v[0, 2], want_vx, want_wy,
+                                 v_t, radius)
+    return recs
+
+
+def oblique_wall_angles(angles=(5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0), **kw):
+    """Chung & Ooi Test 4 over incident angles (oblique_wall at each; the keywords go to it)."""
+    return [rec for a in angles for rec in oblique_wall(angle=a, **kw)]
+
+
+def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
+    """Chung & Ooi (2011) Tests 1-4 and two differently sized spheres of different density, for the
+    laws that apply: elastic normal impacts (Hertz: glass, limestone, aluminium and magnesium alloy;
+    linear), damped normal impacts at ``steps`` steps per contact (linear, Hooke; Hertz at twice
+    as many, below its Rayleigh-time bound) and oblique impacts on a plane at 20 and 100 steps."""
+    recs = []
+    for material in ("glass", "limestone"):
+        recs += elastic_normal(material=material)
+    for material in ("aluminium_alloy", "magnesium_alloy"):
+        recs += elastic_normal(material=material, radius=0.10, speed=0.2, wall=True)
+    recs += elastic_normal(law="linear") + elastic_normal(law="linear", wall=True)
+    recs += elastic_normal(radius_2=0.005, density_2=5600.0)
+    for law in ("linear", "hooke", "hertz"):
+        for e in restitutions:
+            for n in steps:
+                recs += damped_normal(law=law, restitution=e, steps_per_contact=2 * n if law == "hertz" else n)
+    for n in (20, 100):
+        recs += oblique_wall_angles(steps_per_contact=n)
+    return recs

@@ -1,0 +1,156 @@
+"""Chung & Ooi (2011) benchmark impacts through the engine; every expected value is computed here
+from the published formula (Hertz, Johnson 1985; the damped oscillator; the sliding impulse of Maw,
+Barber & Fawcett 1976), or from the fine-step integration of the documented law where the impact
+sticks (dem/oblique_reference.py)."""
+import math
+
+import numpy as np
+import pytest
+
+from dem.oblique_reference import oblique_wall_impact
+from dem.params import CoulombFriction, GranularHooke, HertzMindlin, LinearSpringDashpot
+from dem.verification import CASES
+from dem.verification_chung_ooi import impact
+
+GLASS = (4.8e10, 0.20, 2800.0)          # Chung & Ooi Test 1
+AL_OXIDE = (3.8e11, 0.23, 4000.0)       # Tests 3-4
+
+
+def mass(r, rho):
+    return rho * 4.0 / 3.0 * math.pi * r ** 3
+
+
+def hertz_theory(m, r, e_star, v):
+    """t_c = 2.87 (m*^2/(R* E*^2 v))^(1/5); delta_max = (15 m* v^2/(16 E* R*^(1/2)))^(2/5); F_max."""
+    d = (15 * m * v * v / (16 * e_star * r ** 0.5)) ** 0.4
+    return 2.87 * (m * m / (r * e_star ** 2 * v)) ** 0.2, d, 4 / 3 * e_star * r ** 0.5 * d ** 1.5
+
+
+def _check(got, want, steps):
+    assert got["duration"] == pytest.approx(want[0], rel=max(0.01, 2.0 / steps))
+    assert got["delta_max"] == pytest.approx(want[1], rel=0.01)
+    assert got["force_max"] == pytest.approx(want[2], rel=0.01)
+
+
+@pytest.mark.parametrize("r2, rho2", [(0.010, 2800.0), (0.005, 5600.0)])
+def test_hertz_elastic_impact_of_two_spheres(r2, rho2):
+    """Test 1 (glass, R = 10 mm, 10 m/s each), and a smaller, denser partner (Tests 8-9)."""
+    e, nu, rho = GLASS
+    r1, v, n = 0.010, 20.0, 200
+    m1, m2 = mass(r1, rho), mass(r2, rho2)
+    m_star, r_star = m1 * m2 / (m1 + m2), r1 * r2 / (r1 + r2)
+    e_star = e / (2 * (1 - nu ** 2))
+    want = hertz_theory(m_star, r_star, e_star, v)
+    law = HertzMindlin(youngs_modulus=e, poisson=nu, restitution=1.0)
+    got = impact(law, [r1, r2], np.array([rho, rho2]), v, want[0] / n)
+    _check(got, want, n)
+    assert got["v_n_after"] == pytest.approx(v, rel=1e-3)
+
+
+def test_hertz_elastic_impact_on_a_plane():
+    """Test 2: aluminium alloy sphere, R = 0.1 m, 0.2 m/s, on a plane 1000 times stiffer."""
+    e, nu, rho, r, v, n = 7.0e10, 0.30, 2699.0, 0.10, 0.2, 200
+    e_star = 1 / ((1 - nu ** 2) / e + (1 - nu ** 2) / (1000 * e))
+    want = hertz_theory(mass(r, rho), r, e_star, v)
+    law = HertzMindlin(youngs_modulus=e, poisson=nu, restitution=1.0, youngs_modulus_wall=1000 * e, poisson_wall=nu)
+    _check(impact(law, [r], rho, v, want[0] / n, wall=True), want, n)
+
+
+@pytest.mark.parametrize("wall", [False, True])
+def test_linear_elastic_impact(wall):
+    """Harmonic oscillator: t_c = pi sqrt(m*/K), delta_max = v sqrt(m*/K), F_max = K delta_max."""
+    k, r, v, n = 1e7, 0.010, 20.0, 200
+    m_star = mass(r, 2800.0) / (1 if wall else 2)
+    w = math.sqrt(k / m_star)
+    got = impact(LinearSpringDashpot(k, 1.0), [r] if wall else [r, r], 2800.0, v, math.pi / w / n, wall=wall)
+    _check(got, (math.pi / w, v / w, k * v / w), n)
+
+
+def _mean_restitution(law, m_star, k, steps, phases=64, r=0.0025, rho=4000.0, v=3.9):
+    dt = math.pi * math.sqrt(m_star / k) / steps
+    return np.mean([impact(law, [r, r], rho, v, dt, phase=(i + 0.5) / phases)["v_n_after"] / v
+                    for i in range(phases)])
+
+
+@pytest.mark.parametrize("steps", [9, 20])
+@pytest.mark.parametrize("e", [0.3, 0.5, 0.7, 0.9, 0.95])
+def test_linear_restitution_at_the_shipped_steps(e, steps):
+    """Test 3 at the scenes' 9 and 20 steps per contact: the discrete calibration gives e (mean over
+    entry phases) within 1 %."""
+    k = 1e7
+    m_star = mass(0.0025, 4000.0) / 2
+    assert _mean_restitution(LinearSpringDashpot(k, e), m_star, k, steps) == pytest.approx(e, rel=0.01)
+
+
+def test_continuous_damping_misses_e_at_nine_steps():
+    """Without the calibration (seed 001 Eq. 16 as for dt -> 0) e = 0.3 comes out > 1 % low at 9 steps."""
+    k, m_star = 1e7, mass(0.0025, 4000.0) / 2
+    law = LinearSpringDashpot(k, 0.3, damping_calibration="continuous")
+    assert _mean_restitution(law, m_star, k, 9) < 0.3 * 0.99
+
+
+@pytest.mark.parametrize("e", [0.5, 0.9])
+def test_hooke_restitution_of_its_constants(e):
+    """Granular Hooke with gamma_n chosen for e: e = exp(-pi zeta/sqrt(1 - zeta^2)),
+    zeta = gamma/(2 sqrt(m* k)), at 50 steps per contact (the law takes its constants as given)."""
+    k, m_star = 1e7, mass(0.0025, 4000.0) / 2
+    ln = math.log(e)
+    gamma = -2 * ln * math.sqrt(m_star * k) / math.sqrt(math.pi ** 2 + ln ** 2)
+    zeta = gamma / (2 * math.sqrt(m_star * k))
+    expect = math.exp(-math.pi * zeta / math.sqrt(1 - zeta ** 2))
+    law = GranularHooke(k_n=k, k_t=2 / 7 * k, gamma_n=gamma, gamma_t=0.0)
+    assert _mean_restitution(law, m_star, k, 50, phases=8) == pytest.approx(expect, rel=0.01)
+
+
+@pytest.mark.parametrize("e", [0.5, 0.9])
+def test_hertz_restitution(e):
+    e_mod, nu, rho = AL_OXIDE
+    r, v = 0.0025, 3.9
+    m_star = mass(r, rho) / 2
+    t_c = hertz_theory(m_star, r / 2, e_mod / (2 * (1 - nu ** 2)), v)[0]
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=e)
+    got = np.mean([impact(law, [r, r], rho, v, t_c / 100, phase=p)["v_n_after"] / v for p in (0.25, 0.75)])
+    assert got == pytest.approx(e, rel=0.01)
+
+
+def _oblique(angle, steps, mu=0.092):
+    e_mod, nu, rho = AL_OXIDE
+    r, speed = 0.0025, 3.9
+    v_n, v_t = speed * math.cos(math.radians(angle)), speed * math.sin(math.radians(angle))
+    e_star = 1 / ((1 - nu ** 2) / e_mod + (1 - nu ** 2) / (1000 * e_mod))
+    g_star = 1 / (2 * (2 - nu) * (1 + nu) / e_mod + 2 * (2 - nu) * (1 + nu) / (1000 * e_mod))
+    m = mass(r, rho)
+    dt = hertz_theory(m, r, e_star, v_n)[0] / steps
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=1.0, youngs_modulus_wall=1000 * e_mod,
+                       poisson_wall=nu)
+    sim = impact(law, [r], rho, v_n, dt, wall=True, v_t=v_t, friction=CoulombFriction(mu))["sim"]
+    return sim, m, r, e_star, g_star, v_n, v_t, dt, mu
+
+
+@pytest.mark.parametrize("angle", [45.0, 60.0, 80.0])
+def test_oblique_impact_that_slides_throughout(angle):
+    """Test 4, psi_1 = 2(1 - nu)/(2 - nu) v_t/(mu v_n) >= 4 chi - 1: tangential impulse mu (1 + e) m v_n
+    (e = 1): v_x2 = v_t - 2 mu v_n, w_2 = 5/2 * 2 mu v_n / r (lever r - delta: 0.2 %)."""
+    sim, m, r, *_, v_n, v_t, dt, mu = _oblique(angle, 20)
+    nu = AL_OXIDE[1]
+    assert 2 * (1 - nu) / (2 - nu) * v_t / (mu * v_n) >= 4 * 3.5 * (1 - nu) / (2 - nu) - 1
+    assert sim.v[0, 0] / v_t == pytest.approx(1 - 2 * mu * v_n / v_t, rel=0.01)
+    assert sim.w[0, 1] == pytest.approx(2.5 * 2 * mu * v_n / r, rel=0.01)
+
+
+@pytest.mark.parametrize("angle", [5.0, 10.0, 20.0])
+def test_oblique_impact_that_sticks_sees_the_mindlin_stiffness(angle):
+    """Test 4 at small angles, 100 steps per contact: against the law integrated at 50 times finer
+    steps with S_t = 8 G* sqrt(R* delta) (1 %); with S_t / 4 the reference moves beyond 1 %."""
+    sim, m, r, e_star, g_star, v_n, v_t, dt, mu = _oblique(angle, 100)
+    vx, wy, _ = oblique_wall_impact(m, r, e_star, g_star, mu, v_n, v_t, dt)
+    assert sim.v[0, 0] == pytest.approx(vx, rel=0.01)
+    assert sim.w[0, 1] == pytest.approx(wy, rel=0.01)
+    vx4, wy4, _ = oblique_wall_impact(m, r, e_star, g_star / 4, mu, v_n, v_t, dt)
+    assert abs(wy4 / wy - 1) > 0.02 or abs(vx4 / vx - 1) > 0.02
+
+
+def test_cases_registered():
+    assert {"chung_ooi", "chung_ooi_elastic_normal", "chung_ooi_damped_normal", "chung_ooi_oblique_wall"} <= set(CASES)
+    recs = CASES["chung_ooi_elastic_normal"](material="limestone")
+    assert all(r["rel_error"] <= r["tolerance"] for r in recs)
