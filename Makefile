@@ -10,7 +10,7 @@ APT_PKGS := python3-dolfinx-real python3-petsc4py-real python3-gmsh python3-venv
 STAMP    := $(VENV)/.spoutbed-installed
 DEMO_OUT ?= demo-out
 
-.PHONY: all setup apt demo test validate bench clean
+.PHONY: all setup apt demo test validate bench mutate mutate-dem clean
 
 all: test
 
@@ -40,6 +40,9 @@ bench: setup
 
 mutate: setup
 	$(PY) scripts/mutate_closures.py
+
+mutate-dem: setup
+	$(PY) scripts/mutate_dem.py
 
 clean:
 	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache

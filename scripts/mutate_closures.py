@@ -276,7 +276,8 @@ def run_tests(copy, python, tests, timeout, stop_first=True):
     return proc.returncode, found, time.time() - start
 
 
-def main(argv=None):
+def main(argv=None, package="tfm"):
+    """package: the one whose import must come from the copy (scripts/mutate_dem.py passes dem)."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--source", choices=("head", "worktree"), default="head",
                         help="what to copy: the committed HEAD (default) or the working tree")
@@ -309,10 +310,10 @@ def main(argv=None):
                 print(f"{m.name:48s} {m.path}  {m.what}")
             return 0
 
-        where = subprocess.run([args.python, "-c", "import tfm; print(tfm.__file__)"], cwd=copy,
+        where = subprocess.run([args.python, "-c", f"import {package}; print({package}.__file__)"], cwd=copy,
                                env=_environment(copy), capture_output=True, text=True).stdout.strip()
         if not where.startswith(str(copy)):
-            print(f"the copy's tfm is not the one imported ({where}); refusing to run", file=sys.stderr)
+            print(f"the copy's {package} is not the one imported ({where}); refusing to run", file=sys.stderr)
             return 2
         rc, first, seconds = run_tests(copy, args.python, args.tests, args.timeout)
         print(f"unmutated copy ({args.source}): pytest exit {rc} in {seconds:.0f} s")
