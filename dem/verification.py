@@ -14,17 +14,10 @@ import numpy as np
 
 from dem.contact_hertz import hertz_contact_time
 from dem.engine import Simulation
+from dem import verification_chung_ooi as chung_ooi
 from dem.params import (CoulombFriction, DEMConfig, HertzMindlin, LinearSpringDashpot, Walls)
+from dem.verification_record import record
 from dem.walls import plane
-
-
-def record(name, measured, expected, unit="", note="", tolerance=None):
-    """One verification record; rel_error = |measured - expected| / |expected|; tolerance: the
-    largest rel_error accepted (None: reported only)."""
-    measured, expected = float(measured), float(expected)
-    rel = abs(measured - expected) / abs(expected) if expected != 0 else abs(measured)
-    return {"name": name, "measured": measured, "expected": expected, "rel_error": rel, "unit": unit,
-            "note": note, "tolerance": tolerance}
 
 
 def _law(law: str, stiffness, restitution, youngs_modulus, poisson):
@@ -162,13 +155,13 @@ def packing_fraction(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0
             record("slot_bed_height", res.bed_height, 0.10, "m", "static bed height (seed 001: 0.10 m)")]
 
 
-from dem import verification_chung_ooi as chung_ooi  # noqa: E402  (it imports record from here)
-
 CASES = {
     "chung_ooi": chung_ooi.benchmark_set,
     "chung_ooi_elastic_normal": chung_ooi.elastic_normal,
     "chung_ooi_damped_normal": chung_ooi.damped_normal,
     "chung_ooi_oblique_wall": chung_ooi.oblique_wall_angles,
+    "chung_ooi_spinning_wall": chung_ooi.spinning_wall,
+    "chung_ooi_oblique_spheres": chung_ooi.oblique_spheres,
     "restitution_linear": restitution_linear,
     "restitution_hertz": restitution_hertz,
     "hertz_contact_duration": hertz_contact_duration,

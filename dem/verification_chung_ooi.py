@@ -25,7 +25,7 @@ import numpy as np
 
 from dem.engine import Simulation
 from dem.params import CoulombFriction, DEMConfig, GranularHooke, HertzMindlin, LinearSpringDashpot, Walls
-from dem.verification import record
+from dem.verification_record import record
 from dem.walls import plane
 
 MATERIALS = {  # E (Pa), nu, rho (kg/m3): Chung & Ooi (2011) Tables 1-4
@@ -209,18 +209,23 @@ def normalised_incidence(nu, mu, v_t, v_n):
     return 2.0 * (1.0 - nu) / (2.0 - nu) * v_t / (mu * v_n)
 
 
-def sliding_rebound(m, r, mu, e, v_n, v_t):
-    """Impulse balance of an impact that slides throughout (Maw et al. 1976, Thornton's sliding
-    branch): tangential impulse mu (1 + e) m v_n against the slip; solid sphere I = 2/5 m r^2.
-    Returns (v_x after, w_y after, contact-point velocity after)."""
-    j = mu * (1.0 + e) * m * v_n
+def sliding_rebound(m, r, mu, e, v_n, v_t, w0=0.0):
+    """Impulse balance of a sphere-plane impact that slides throughout (Maw et al. 1976, Thornton's
+    sliding branch): tangential impulse mu (1 + e) m v_n against the initial slip v_t - r w0 of the
+    contact point; solid sphere I = 2/5 m r^2. Returns (v_x after, w_y after, slip after)."""
+    j = math.copysign(mu * (1.0 + e) * m * v_n, v_t - r * w0)
     vx = v_t - j / m
-    wy = j * r / (0.4 * m * r * r)
+    wy = w0 + j * r / (0.4 * m * r * r)
     return vx, wy, vx - r * wy
 
 
 def _oblique_records(tag, vx, wy, vz, want_vx, want_wy, v_t, r, tolerance=0.01):
     theta = math.degrees(math.atan2(vx - r * wy, vz))
+    if v_t == 0.0:   # a spinning sphere dropped normally: the tangential velocity itself
+        return [record(f"{tag}: tangential velocity", vx, want_vx, "m/s", tolerance=tolerance),
+                record(f"{tag}: angular velocity", wy, want_wy, "rad/s", tolerance=tolerance),
+                record(f"{tag}: rebound angle", theta, math.degrees(math.atan2(want_vx - r * want_wy, vz)), "deg",
+                       tolerance=tolerance)]
     return [record(f"{tag}: tangential restitution", vx / v_t, want_vx / v_t, "-", tolerance=tolerance),
             record(f"{tag}: angular velocity", wy, want_wy, "rad/s", tolerance=tolerance),
             record(f"{tag}: rebound angle", theta, math.degrees(math.atan2(want_vx - r * want_wy, vz)), "deg",
@@ -228,9 +233,10 @@ def _oblique_records(tag, vx, wy, vz, want_vx, want_wy, v_t, r, tolerance=0.01):
 
 
 def oblique_wall(angle=45.0, material="aluminium_oxide", radius=0.0025, speed=3.9, mu=0.092, restitution=1.0,
-                 steps_per_contact=20):
+                 steps_per_contact=20, spin=0.0):
     """Chung & Ooi Test 4: oblique impact of a sphere on a plane at incident angle ``angle`` (deg from the
-    normal, resultant speed ``speed``), Hertz-Mindlin with the Coulomb history spring: tangential
+    normal, resultant speed ``speed``; Test 6 with ``spin`` rad/s about y), Hertz-Mindlin with the
+    Coulomb history spring: tangential
     restitution v_x2/v_x1, angular velocity and contact-patch rebound angle; 1 %. Expected: the
     fine-step integration of the same law (dem/oblique_reference.py; where the impact sticks the
     Mindlin stiffness decides) and, where psi_1 >= 4 chi - 1, the sliding impulse balance (Maw et
@@ -242,20 +248,20 @@ def oblique_wall(angle=45.0, material="aluminium_oxide", radius=0.0025, speed=3.
     m = sphere_mass(radius, rho)
     e_star = hertz_modulus(e_mod, nu, WALL_STIFFER * e_mod, nu)
     dt = hertz_impact(m, radius, e_star, v_n)[0] / steps_per_contact
-    got = impact(law, [radius], rho, v_n, dt, wall=True, v_t=v_t, friction=CoulombFriction(mu))
+    got = impact(law, [radius], rho, v_n, dt, wall=True, v_t=v_t, spin=(spin, 0.0), friction=CoulombFriction(mu))
     sim = got["sim"]
-    psi = normalised_incidence(nu, mu, v_t, v_n)
+    psi = normalised_incidence(nu, mu, abs(v_t - radius * spin), v_n)
     chi = 3.5 * (1.0 - nu) / (2.0 - nu)
-    tag = f"{material} {angle:g} deg (psi_1 {psi:.3g}) {steps_per_contact:g} steps"
+    tag = f"{material} {angle:g} deg{f' spin {spin:g}' if spin else ''} (psi_1 {psi:.3g}) {steps_per_contact:g} steps"
     from dem.contact_hertz import exact_damping_coefficient
     from dem.oblique_reference import oblique_wall_impact
     g_star = mindlin_modulus(e_mod, nu, WALL_STIFFER * e_mod, nu)
     c = exact_damping_coefficient(restitution)
-    ref_vx, ref_wy, _ = oblique_wall_impact(m, radius, e_star, g_star, mu, v_n, v_t, dt, c)
+    ref_vx, ref_wy, _ = oblique_wall_impact(m, radius, e_star, g_star, mu, v_n, v_t, dt, c, w0=spin)
     recs = _oblique_records(tag + " vs fine step", sim.v[0, 0], sim.w[0, 1], sim.v[0, 2], ref_vx, ref_wy, v_t,
                             radius)
     if psi >= 4.0 * chi - 1.0:
-        want_vx, want_wy, _ = sliding_rebound(m, radius, mu, restitution, v_n, v_t)
+        want_vx, want_wy, _ = sliding_rebound(m, radius, mu, restitution, v_n, v_t, spin)
         recs += _oblique_records(tag + " vs sliding", sim.v[0, 0], sim.w[0, 1], sim.v[0, 2], want_vx, want_wy,
                                  v_t, radius)
     return recs
@@ -266,11 +272,67 @@ def oblique_wall_angles(angles=(5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0), **kw):
     return [rec for a in angles for rec in oblique_wall(angle=a, **kw)]
 
 
+def spinning_wall(spins=(20.0, 100.0, 500.0, 2000.0), speed=0.2, radius=0.0025, **kw):
+    """Chung & Ooi Test 6: a sphere spinning at each of ``spins`` rad/s about y hits the plane normally
+    at ``speed``; oblique_wall(angle=0, spin=...) at each (r w0 / v_n from 0.25 to 25)."""
+    return [rec for w in spins for rec in oblique_wall(angle=0.0, speed=speed, radius=radius, spin=w, **kw)]
+
+
+def pair_sliding_rebound(m, r, mu, e, v_n, v_t, normal):
+    """Impulse balance of a two-sphere impact that slides throughout, about the line of centres
+    ``normal`` (n_x, n_z) at the largest overlap (it turns as the spheres slide past each other):
+    relative velocity u = (v_t, v_n) split into u_n = u . n and u_t = u . t, t = (n_z, -n_x);
+    normal impulse (1 + e) m* u_n, tangential mu (1 + e) m* u_n against u_t (Maw et al. 1976), on
+    sphere 0 and reversed on sphere 1; spins w_i = r_i J_t / (2/5 m_i r_i^2).
+    Returns (v0x, v1x, w0y, w1y)."""
+    m_star = m[0] * m[1] / (m[0] + m[1])
+    nx, nz = normal
+    tx, tz = nz, -nx
+    u_n, u_t = v_t * nx + v_n * nz, v_t * tx + v_n * tz
+    j_n = -(1.0 + e) * m_star * u_n
+    j_t = -math.copysign(mu * (1.0 + e) * m_star * u_n, u_t)
+    jx = j_n * nx + j_t * tx
+    return (0.5 * v_t + jx / m[0], -0.5 * v_t - jx / m[1], r[0] * j_t / (0.4 * m[0] * r[0] ** 2),
+            r[1] * j_t / (0.4 * m[1] * r[1] ** 2))
+
+
+def oblique_spheres(angle=45.0, radius_2=0.0025, density_2=4000.0, material="aluminium_oxide", radius=0.0025,
+                    speed=3.9, mu=0.092, restitution=1.0, steps_per_contact=20):
+    """Chung & Ooi Tests 7-9: oblique impact of two spheres (the second of other size and density):
+    relative approach speed ``speed`` at ``angle`` from the line of centres, Hertz-Mindlin with the
+    Coulomb spring. Velocities and spins after the impact (1 %) against the fine-step integration
+    of the law for the pair (dem/oblique_reference.py) and, where psi_1 >= 4 chi - 1, against the
+    sliding impulse balance about the line of centres at the largest overlap (Maw et al. 1976)."""
+    from dem.contact_hertz import exact_damping_coefficient
+    from dem.oblique_reference import oblique_pair_impact
+    e_mod, nu, rho = MATERIALS[material]
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=restitution)
+    radii, dens = [radius, radius_2], np.array([rho, density_2])
+    m = [sphere_mass(radius, rho), sphere_mass(radius_2, density_2)]
+    m_star, r_star = _pair(radii, dens, False)
+    v_n, v_t = speed * math.cos(math.radians(angle)), speed * math.sin(math.radians(angle))
+    e_star, g_star = hertz_modulus(e_mod, nu, e_mod, nu), mindlin_modulus(e_mod, nu, e_mod, nu)
+    dt = hertz_impact(m_star, r_star, e_star, v_n)[0] / steps_per_contact
+    sim = impact(law, radii, dens, v_n, dt, v_t=v_t, friction=CoulombFriction(mu))["sim"]
+    *ref, normal = oblique_pair_impact(m, radii, e_star, g_star, mu, v_n, v_t, dt,
+                                       exact_damping_coefficient(restitution))
+    got = (sim.v[0, 0], sim.v[1, 0], sim.w[0, 1], sim.w[1, 1])
+    psi = normalised_incidence(nu, mu, v_t, v_n)
+    tag = f"spheres {radius * 1e3:g}/{radius_2 * 1e3:g} mm {angle:g} deg (psi_1 {psi:.3g}) {steps_per_contact:g} steps"
+    names = (("v_x sphere 1", "m/s"), ("v_x sphere 2", "m/s"), ("w_y sphere 1", "rad/s"), ("w_y sphere 2", "rad/s"))
+    recs = [record(f"{tag} vs fine step: {n}", g, w, u, tolerance=0.01) for (n, u), g, w in zip(names, got, ref)]
+    if psi >= 4.0 * 3.5 * (1.0 - nu) / (2.0 - nu) - 1.0:
+        want = pair_sliding_rebound(m, radii, mu, restitution, v_n, v_t, normal)
+        recs += [record(f"{tag} vs sliding: {n}", g, w, u, tolerance=0.01) for (n, u), g, w in zip(names, got, want)]
+    return recs
+
+
 def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
     """Chung & Ooi (2011) Tests 1-4 and two differently sized spheres of different density, for the
     laws that apply: elastic normal impacts (Hertz: glass, limestone, aluminium and magnesium alloy;
     linear), damped normal impacts at ``steps`` steps per contact (linear, Hooke; Hertz at twice
-    as many, below its Rayleigh-time bound) and oblique impacts on a plane at 20 and 100 steps."""
+    as many, below its Rayleigh-time bound), oblique and spinning impacts on a plane and oblique
+    impacts of two spheres (equal; 5 mm of density 2700 on 2.5 mm of 4000) at 20 and 100 steps."""
     recs = []
     for material in ("glass", "limestone"):
         recs += elastic_normal(material=material)
@@ -283,5 +345,8 @@ def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
             for n in steps:
                 recs += damped_normal(law=law, restitution=e, steps_per_contact=2 * n if law == "hertz" else n)
     for n in (20, 100):
-        recs += oblique_wall_angles(steps_per_contact=n)
+        recs += oblique_wall_angles(steps_per_contact=n) + spinning_wall(steps_per_contact=n)
+        for angle in (10.0, 45.0):
+            recs += oblique_spheres(angle=angle, steps_per_contact=n)
+            recs += oblique_spheres(angle=angle, radius_2=0.005, density_2=2700.0, steps_per_contact=n)
     return recs

@@ -154,3 +154,48 @@ def test_cases_registered():
     assert {"chung_ooi", "chung_ooi_elastic_normal", "chung_ooi_damped_normal", "chung_ooi_oblique_wall"} <= set(CASES)
     recs = CASES["chung_ooi_elastic_normal"](material="limestone")
     assert all(r["rel_error"] <= r["tolerance"] for r in recs)
+
+
+@pytest.mark.parametrize("spin", [100.0, 500.0])
+def test_spinning_sphere_dropped_on_a_plane_slides(spin):
+    """Test 6: a sphere spinning at w0 about y hits the plane normally at 0.2 m/s; its contact point
+    slips at -r w0, so the friction impulse mu (1 + e) m v_n pushes it along +x: v_x = 2 mu v_n,
+    w = w0 - 5/2 * 2 mu v_n / r (e = 1)."""
+    from dem.verification_chung_ooi import impact as hit
+    e_mod, nu, rho = AL_OXIDE
+    r, v_n, mu = 0.0025, 0.2, 0.092
+    e_star = 1 / ((1 - nu ** 2) / e_mod + (1 - nu ** 2) / (1000 * e_mod))
+    dt = hertz_theory(mass(r, rho), r, e_star, v_n)[0] / 20
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=1.0, youngs_modulus_wall=1000 * e_mod,
+                       poisson_wall=nu)
+    sim = hit(law, [r], rho, v_n, dt, wall=True, spin=(spin, 0.0), friction=CoulombFriction(mu))["sim"]
+    assert sim.v[0, 0] == pytest.approx(2 * mu * v_n, rel=0.01)
+    assert sim.w[0, 1] == pytest.approx(spin - 2.5 * 2 * mu * v_n / r, rel=0.01)
+
+
+@pytest.mark.parametrize("angle", [10.0, 45.0])
+def test_oblique_impact_of_two_spheres_of_other_size_and_density(angle):
+    """Tests 7-9: 2.5 mm aluminium oxide on a 5 mm sphere of density 2700, 100 steps per contact:
+    the engine against the law integrated for the pair at 50 times finer steps (1 %), and at 45 deg
+    (sliding) the velocities against the impulse balance with J_t = mu (1 + e) m* v_n about the
+    line of centres at the largest overlap (1 %)."""
+    from dem.oblique_reference import oblique_pair_impact
+    e_mod, nu, rho = AL_OXIDE
+    r, rho2, mu, speed = [0.0025, 0.005], 2700.0, 0.092, 3.9
+    m = [mass(r[0], rho), mass(r[1], rho2)]
+    m_star, r_star = m[0] * m[1] / (m[0] + m[1]), r[0] * r[1] / (r[0] + r[1])
+    v_n, v_t = speed * math.cos(math.radians(angle)), speed * math.sin(math.radians(angle))
+    e_star = e_mod / (2 * (1 - nu ** 2))
+    g_star = e_mod / (4 * (2 - nu) * (1 + nu))
+    dt = hertz_theory(m_star, r_star, e_star, v_n)[0] / 100
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=1.0)
+    sim = impact(law, r, np.array([rho, rho2]), v_n, dt, v_t=v_t, friction=CoulombFriction(mu))["sim"]
+    got = [sim.v[0, 0], sim.v[1, 0], sim.w[0, 1], sim.w[1, 1]]
+    *ref, (nx, nz) = oblique_pair_impact(m, r, e_star, g_star, mu, v_n, v_t, dt)
+    assert got == pytest.approx(ref, rel=0.01)
+    if angle == 45.0:
+        u_n, u_t = v_t * nx + v_n * nz, v_t * nz - v_n * nx
+        j_n, j_t = -2 * m_star * u_n, -2 * mu * m_star * u_n * math.copysign(1, u_t)
+        jx = j_n * nx + j_t * nz
+        want = [0.5 * v_t + jx / m[0], -0.5 * v_t - jx / m[1], j_t / (0.4 * m[0] * r[0]), j_t / (0.4 * m[1] * r[1])]
+        assert got == pytest.approx(want, rel=0.01)
