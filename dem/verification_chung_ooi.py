@@ -267,14 +267,19 @@ def oblique_wall(angle=45.0, material="aluminium_oxide", radius=0.0025, speed=3.
     return recs
 
 
-def oblique_wall_angles(angles=(5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0), **kw):
-    """Chung & Ooi Test 4 over incident angles (oblique_wall at each; the keywords go to it)."""
+def oblique_wall_angles(angles=(5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0), material="aluminium_oxide",
+                        radius=0.0025, speed=3.9, mu=0.092, restitution=1.0, steps_per_contact=20):
+    """Chung & Ooi Test 4 over incident angles (oblique_wall at each)."""
+    kw = dict(material=material, radius=radius, speed=speed, mu=mu, restitution=restitution,
+              steps_per_contact=steps_per_contact)
     return [rec for a in angles for rec in oblique_wall(angle=a, **kw)]
 
 
-def spinning_wall(spins=(20.0, 100.0, 500.0, 2000.0), speed=0.2, radius=0.0025, **kw):
+def spinning_wall(spins=(20.0, 100.0, 500.0, 2000.0), speed=0.2, radius=0.0025, material="aluminium_oxide",
+                  mu=0.092, restitution=1.0, steps_per_contact=20):
     """Chung & Ooi Test 6: a sphere spinning at each of ``spins`` rad/s about y hits the plane normally
     at ``speed``; oblique_wall(angle=0, spin=...) at each (r w0 / v_n from 0.25 to 25)."""
+    kw = dict(material=material, mu=mu, restitution=restitution, steps_per_contact=steps_per_contact)
     return [rec for w in spins for rec in oblique_wall(angle=0.0, speed=speed, radius=radius, spin=w, **kw)]
 
 
