@@ -9,7 +9,8 @@ h = dt sqrt(K/m12), overlap x > 0, approach speed u,
     a_{n+1} = -(x_{n+1} + g u_{n+1/2})  if x_{n+1} > 0, else 0,   u_{n+1} = u_{n+1/2} + h/2 a_{n+1},
 
 whose restitution differs at the 9-20 steps per contact of the shipped scenes: with the continuous
-g the mean over entry phases is 0.2768 for eta = 0.3 at 9 steps (-7.7 %), 0.4909 for 0.5. The error
+g the mean over entry phases is 0.2773 for eta = 0.3 at 9 steps per damped contact (-7.6 %), 0.4906
+for 0.5. The error
 is first order in h, because the dashpot force g u jumps on at the first and off after the last
 step in overlap. ``discrete_restitution`` runs this recurrence itself (the same arithmetic as the
 kernel, so nothing is approximated) for entries at PHASES equally spaced fractions of a step, and
@@ -17,8 +18,9 @@ returns the mean restitution; ``calibrated_damping_factor`` finds by root findin
 eta at this h. That is done once, when the parameter vectors are packed (dem/param_vectors.py),
 never in the step loop. The phase average is what a bed sees (its collisions start at any phase);
 a single collision still scatters about it with its entry phase (discrete_restitution_range), set by
-the step, not by g: for eta = 0.9, 0.893 to 0.924 at 9 steps per contact (-0.8 %, +2.6 %) and 0.899
-to 0.909 at 20 (-0.2 %, +1.0 %); for eta = 0.3, 0.239 to 0.332 at 9 steps.
+the step, not by g: for eta = 0.9, 0.893 to 0.924 at 9 steps per undamped contact (-0.8 %, +2.6 %)
+and 0.899 to 0.909 at 20 (-0.1 %, +1.05 %); for eta = 0.3, 0.297 to 0.389 at 9 steps
+(docs/verification.md, dem.chung_ooi_damped_normal).
 """
 from __future__ import annotations
 
