@@ -12,6 +12,12 @@ Per gas step of dt = substeps * dt_DEM:
 5. these are written to ``particles.external_force`` / ``external_torque`` and the DEM advances
    ``substeps`` steps (they are held constant over the sub-steps).
 
+With ``params.cfl_max`` the gas step of 3 spans k <= substeps DEM steps, the most that keep the gas
+CFL at or below it (coupling.cfl_bound); a gas step above the bound is taken again with fewer
+before the particles move, and at k = 1 the step stops with cfl_bound.CflBoundExceeded, the gas
+as it was before the step. ``last_substeps`` is the k of the last step, ``dem_substeps`` their sum
+and ``gas_retakes`` the gas steps taken again, since this object was made.
+
 ``particles`` is any object with arrays x, v, w (N, 3), radius, mass (N,), assignable
 external_force, external_torque (N, 3), a step dt and ``run(nsteps)``: dem.engine.Simulation or
 coupling's prescribed-particle integrators. Particle counts may change inside ``run`` (outlet
@@ -24,6 +30,7 @@ import time
 import numpy as np
 from dolfinx import fem
 
+from coupling import cfl_bound
 from coupling import interpolate as ip
 from coupling.gas_vans import VansGas
 from coupling.helmholtz_filter import HelmholtzFilter
@@ -55,6 +62,7 @@ class CfdDem:
         self.gas.dt.value = params.substeps * particles.dt
         self.steps, self.drag_impulse = 0, np.zeros(3)
         self.unlocated = 0
+        self.last_substeps, self.dem_substeps, self.gas_retakes = params.substeps, 0, 0
         self.timing = {"locate": 0.0, "void": 0.0, "gas": 0.0, "forces": 0.0, "dem": 0.0}
         self._started = False
 
@@ -96,8 +104,39 @@ class CfdDem:
         return drag, F, T
 
     # ------------------------------------------------------------------ the step
-    def step(self, report_every=0):
-        """One gas step and its DEM sub-steps; returns the gas CFL."""
+    def _gas_arrays(self):
+        """What a gas step changes and a step taken again must start from."""
+        g = self.gas
+        return g.u.x.array.copy(), g.p.x.array.copy(), g.time, g.steps, g.last_cfl, float(g.dt.value)
+
+    def _restore_gas(self, saved):
+        g = self.gas
+        g.u.x.array[:], g.p.x.array[:] = saved[0], saved[1]
+        g.time, g.steps, g.last_cfl, g.dt.value = saved[2:]
+
+    def bounded_gas_step(self, report_every=0, most=None):
+        """(CFL, DEM sub-steps k) of one gas step of k dt_DEM, k at most ``most`` (default and
+        largest params.substeps): k = most without a bound, else coupling.cfl_bound's k, the step
+        taken again with fewer while its CFL exceeds the bound."""
+        g, bound = self.gas, self.params.cfl_max
+        most = self.params.substeps if most is None else max(1, min(int(most), self.params.substeps))
+        dt_dem = self.particles.dt
+        k = most if bound is None else cfl_bound.substeps_for(g.last_cfl / float(g.dt.value), dt_dem, bound, most)
+        saved = None if bound is None else self._gas_arrays()
+        while True:
+            g.dt.value = k * dt_dem
+            cfl = g.step(report_every=report_every)
+            if bound is None or cfl <= bound:
+                return cfl, k
+            self._restore_gas(saved)
+            if k == 1:
+                raise cfl_bound.CflBoundExceeded(cfl, bound, dt_dem, g.time)
+            self.gas_retakes += 1
+            k = cfl_bound.fewer(k, cfl, bound)
+
+    def step(self, report_every=0, most=None):
+        """One gas step and its DEM sub-steps (at most ``most``, default params.substeps); returns
+        the gas CFL."""
         pt, tm = self.particles, self.timing
         t0 = time.perf_counter()
         cells, self._lam = locate(self.geom, pt.x)
@@ -110,7 +149,7 @@ class CfdDem:
         beta, beta_us = self.exchange.cell_fields(cells, coeff, pt.v)
         self.gas.set_drag(ip.to_dg0(self.dofs, beta), ip.to_dg0(self.dofs, beta_us))
         t2 = time.perf_counter()
-        cfl = self.gas.step(report_every=report_every)
+        cfl, substeps = self.bounded_gas_step(report_every, most)
         t3 = time.perf_counter()
         drag, F, T = self.gas_forces(cells, coeff)
         # assigned, not written in place: dem.engine.Simulation corrects the force of its current
@@ -120,7 +159,8 @@ class CfdDem:
         dt_gas = float(self.gas.dt.value)
         self.drag_impulse += drag.sum(axis=0) * dt_gas
         t4 = time.perf_counter()
-        pt.run(self.params.substeps)
+        pt.run(substeps)
+        self.last_substeps, self.dem_substeps = substeps, self.dem_substeps + substeps
         t5 = time.perf_counter()
         for key, a, b in (("locate", t0, t1), ("void", t1, t2), ("gas", t2, t3), ("forces", t3, t4), ("dem", t4, t5)):
             tm[key] += b - a

@@ -131,15 +131,20 @@ class InterphaseFlags:
 @dataclass(frozen=True)
 class CouplingParams:
     """The CFD-DEM loop (coupling.cfd_dem_loop): drag effect name (coupling.drag.DRAG_LAWS),
-    DEM sub-steps per gas step (the DEM step is gas dt / substeps), gas, void fraction, forces."""
+    DEM sub-steps per gas step (the DEM step is gas dt / substeps), gas, void fraction, forces;
+    cfl_max: the largest gas CFL (coupling.cfl_bound: each gas step spans the most sub-steps, at
+    most ``substeps``, that keep it; None: every gas step spans ``substeps``, unbounded)."""
     drag: str = "drag-gidaspow"
     substeps: int = 10
     gas: GasParams = GasParams()
     void_fraction: VoidFractionParams = VoidFractionParams()
     forces: InterphaseFlags = InterphaseFlags()
+    cfl_max: float | None = None
 
     def __post_init__(self):
         from coupling.drag import DRAG_LAWS
         _one_of(self, "drag", tuple(DRAG_LAWS))
         if not (isinstance(self.substeps, int) and self.substeps >= 1):
             _fail(self, "substeps", "must be an integer >= 1", self.substeps)
+        if self.cfl_max is not None:
+            _positive(self, "cfl_max")

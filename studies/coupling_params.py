@@ -1,6 +1,9 @@
 """From a scene to the coupling layer's typed parameters (coupling.params): gas, void fraction,
 interphase forces, drag law and DEM sub-steps per gas step.
 
+numerics.cfl bounds the gas CFL: each gas step spans the most DEM sub-steps, at most
+numerics.dt_gas / numerics.dt_dem, that keep it (coupling.cfl_bound).
+
 Only the effects the scene switched on are built: Saffman lift, Magnus and rotational drag stay
 off (not compiled, coupling.interphase_forces) unless the scene names them.
 """
@@ -57,4 +60,5 @@ def coupling_params(scene) -> CouplingParams:
     forces = InterphaseFlags.for_model(model, saffman="lift-saffman" in effects, magnus="magnus" in effects,
                                        rotational_drag="rotational-drag" in effects)
     return CouplingParams(drag=drag_law(effects), substeps=substeps(scene), gas=gas,
-                          void_fraction=void_fraction_params(effects, scene.particles.diameter), forces=forces)
+                          void_fraction=void_fraction_params(effects, scene.particles.diameter), forces=forces,
+                          cfl_max=scene.numerics.cfl)

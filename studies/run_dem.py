@@ -7,7 +7,10 @@ driver's (studies.driver.loop); this module is the CFD-DEM's adapter to it (CfdD
    settled first when missing (studies.dem_bed);
 2. the gas mesh of the scene (studies.meshing) and the coupled loop (coupling.cfd_dem_loop) with
    the scene's drag law, void fraction and interphase forces (studies.coupling_params); the DEM
-   runs at numerics.dt_dem, numerics.dt_gas / dt_dem sub-steps per gas step (one driver step);
+   runs at numerics.dt_dem, at most numerics.dt_gas / dt_dem sub-steps per gas step (one driver
+   step): each gas step spans the most sub-steps that keep its CFL <= numerics.cfl
+   (coupling.cfl_bound), and where even one sub-step exceeds it the run stops (exit 1) with one
+   line naming numerics.cfl, the state before that step checkpointed;
 3. per gas step: the time series (pressure drop, bed height, particle kinetic energy) and, inside
    the averaging window, the particle and gas fields on the grid shared with the TFM
    (studies.particle_averages, studies.gas_averages);
@@ -105,6 +108,19 @@ def check_settled_bed(scene, state, path):
     return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()[:16]
 
 
+def dem_steps_to(until, t, dt_dem) -> int:
+    """Whole DEM steps from ``t`` to ``until`` (at least 1; a remainder below 1e-6 of a step is
+    round-off), so that the last gas step ends on ``until``."""
+    return max(1, math.ceil((until - t) / dt_dem - 1e-6))
+
+
+def cfl_refusal(exc) -> str:
+    """The line of a run stopped by the CFL bound (coupling.cfl_bound.CflBoundExceeded)."""
+    return (f"numerics.cfl: the gas CFL reached {exc.cfl:.3g}, above numerics.cfl = {exc.bound:g}, at t = "
+            f"{exc.time:.6g} s even with the gas step cut to one DEM step (numerics.dt_dem = {exc.dt:g} s): raise "
+            "numerics.cfl or lower numerics.dt_dem and run again")
+
+
 def _summary_lines(record, ds):
     return [f"CFD-DEM {record['scene']}: {record['simulated_s']:.3g} s simulated in {record['wall_s']:.0f} s wall "
             f"({record['wall_s_per_simulated_s']:.0f} s per simulated s), {record['cells']} cells, "
@@ -184,6 +200,7 @@ class CfdDemRun:
             self.parts.load({"acc": extra["pa_acc"], "weight": extra["pa_weight"]})
             self.gas_avg.load({"acc": extra["ga_acc"], "weight": extra["ga_weight"]})
         self.steps, self.cfl, self.max_cfl = 0, 0.0, 0.0
+        self.substeps_range = (self.params.substeps, 0)   # fewest and most DEM sub-steps of a gas step
         self.eps_range = (1.0, 0.0)   # void fraction at the particles over the run (clipped, as the gas sees it)
         return {k[4:]: v for k, v in extra.items() if k.startswith("run.")}
 
@@ -193,18 +210,24 @@ class CfdDemRun:
 
     def describe(self):
         p, sim = self.params, self.sim
-        return (f"CFD-DEM {self.scene.name}: {self.loop.n_cells} cells, {sim.n} particles, gas dt "
-                f"{float(self.loop.gas.dt.value):g} s with {p.substeps} DEM sub-steps of {sim.dt:g} s, drag "
+        return (f"CFD-DEM {self.scene.name}: {self.loop.n_cells} cells, {sim.n} particles, gas dt up to "
+                f"{p.substeps * sim.dt:g} s: up to {p.substeps} DEM sub-steps of {sim.dt:g} s, as many as keep the "
+                f"gas CFL <= {p.cfl_max:g}, drag "
                 f"{p.drag}, void fraction {p.void_fraction.method}, model {p.gas.model}")
 
     def step(self, until):
+        from coupling.cfl_bound import CflBoundExceeded
         from dem.errors import DEMError
         try:
-            self.cfl = self.loop.step()
+            self.cfl = self.loop.step(most=dem_steps_to(until, self.t, self.sim.dt))
             self.max_cfl = max(self.max_cfl, self.cfl)
         except DEMError as exc:
             raise StepFailed(str(exc), state_kept=False) from None
+        except CflBoundExceeded as exc:
+            raise StepFailed(cfl_refusal(exc), state_kept=True) from None
         self.steps += 1
+        self.substeps_range = (min(self.substeps_range[0], self.loop.last_substeps),
+                               max(self.substeps_range[1], self.loop.last_substeps))
         eps = self.loop.eps_p
         self.eps_range = (min(self.eps_range[0], float(eps.min(initial=1.0))),
                           max(self.eps_range[1], float(eps.max(initial=0.0))))
@@ -272,10 +295,12 @@ class CfdDemRun:
         steps, dt_gas, wall = self.steps, float(loop.gas.dt.value), loop_wall_s
         per_step = 1.0 / max(steps, 1)
         gas_split = loop.gas.split()   # totals of this process's steps
+        dem_steps = loop.dem_substeps
         return dict(
-            gas_dt_s=dt_gas, dem_dt_s=sim.dt, substeps=p.substeps, dem_steps=steps * p.substeps, last_cfl=self.cfl,
-            max_gas_cfl=self.max_cfl,
-            coupled_particle_steps_per_s=self.n_initial * steps * p.substeps / wall if wall > 0 else None,
+            gas_dt_s=dt_gas, dem_dt_s=sim.dt, substeps=p.substeps, dem_steps=dem_steps, last_cfl=self.cfl,
+            max_gas_cfl=self.max_cfl, cfl_bound=p.cfl_max, substeps_range=list(self.substeps_range),
+            gas_steps_retaken=loop.gas_retakes,
+            coupled_particle_steps_per_s=self.n_initial * dem_steps / wall if wall > 0 else None,
             wall_split_s={k: round(v, 3) for k, v in loop.timing.items()},
             gas_split_ms_per_step={(k[:-2] if k.endswith("_s") else k):
                                    round((1e3 if k.endswith("_s") else 1.0) * v * per_step, 3)

@@ -104,7 +104,12 @@ class Numerics:
     dt_gas: float = key(1e-4, unit="s", doc="gas (and TFM) time step, the upper bound when adaptive",
                         rule=r.positive())
     dt_dem: float = key(5e-5, unit="s", doc="DEM time step", rule=r.positive())
-    cfl: float = key(0.5, doc="largest CFL number of the adaptive gas step", rule=r.positive())
+    cfl: float = key(1.0, doc="largest gas CFL number max |u_g| dt / h (h the longest edge of a cell). CFD-DEM: "
+                     "each gas step spans the most whole DEM steps, at most dt_gas / dt_dem, that keep it; a step "
+                     "above it is taken again with fewer, and where even one DEM step exceeds it the run stops "
+                     "(exit 1, one line; the state before that step is checkpointed, --resume may raise it). "
+                     "1: the gas crosses at most a cell per step (zhao2008-slot reaches 2.4 at dt_gas = 1e-4 s "
+                     "while its jet opens the bed)", rule=r.positive())
     end_time: float = key(2.0, unit="s", doc="simulated time", rule=r.positive())
     average_start: float = key(1.0, unit="s", doc="start of the time-averaging window", rule=r.non_negative())
     average_end: Optional[float] = key(None, unit="s", doc="end of the averaging window (default end_time)",

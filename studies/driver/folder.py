@@ -16,7 +16,7 @@ import os
 import pathlib
 
 from ..errors import SceneError
-from .window import RESUMABLE, fingerprint
+from .window import RESUMABLE, WINDOW_TOL, fingerprint
 
 CHECKPOINT, RESULT, COST, LOCK = "checkpoint.npz", "result.nc", "run.json", ".lock"
 
@@ -88,7 +88,9 @@ def check_resumable(adapter, scene, path, run):
                          + ", ".join(f"{s}.{k}" for s, ks in RESUMABLE.items() for k in ks)
                          + " may change on --resume); choose another --out")
     t, average_end = float(run["t"]), float(run.get("average_end", math.nan))
-    if average_end != scene.average_end and t > min(average_end, scene.average_end):
+    # the averages have passed the smaller end (to WINDOW_TOL: the clock is summed step by step)
+    reached = t > min(average_end, scene.average_end) + WINDOW_TOL * scene.numerics.end_time
+    if average_end != scene.average_end and reached:
         raise SceneError("numerics.average_end", f"differs from the checkpointed run's ({average_end:g} s), "
                          f"whose averages already reach t = {t:g} s", scene.average_end)
 

@@ -35,10 +35,7 @@ from .folder import (CHECKPOINT, COST, RESULT, check_resumable, finished_line, l
                      remove_stale_temporaries)
 from .signals import Interrupted, deferred_stop
 from .snapshots import SnapshotIndex
-from .window import check_window, fingerprint
-
-WINDOW_TOL = 1e-9
-"""Relative tolerance (of numerics.end_time) on the ends of the averaging window and the output times."""
+from .window import WINDOW_TOL, check_window, fingerprint
 
 
 def next_multiple(t, interval):

@@ -15,7 +15,11 @@ def check_window(scene):
                          f"fields to average", n.average_start)
 
 
-RESUMABLE = {"scene": ("title", "source"), "numerics": ("end_time", "average_end"),
+WINDOW_TOL = 1e-9
+"""Relative tolerance (of numerics.end_time) on the ends of the averaging window and the output times."""
+
+
+RESUMABLE = {"scene": ("title", "source"), "numerics": ("end_time", "average_end", "cfl"),
              "outputs": ("snapshot_interval", "checkpoint_interval", "particles_vtk", "fields_xdmf")}
 """Scene keys that may change between a run and its --resume (the rest must match the checkpoint)."""
 
