@@ -22,6 +22,8 @@ def build_parser():
     parser = argparse.ArgumentParser(prog="spoutbed", description="Spouted beds through TFM and CFD-DEM, "
                                      "compared with measurements and with the cost of each run.")
     parser.add_argument("--debug", action="store_true", help="show the Python traceback of a failure")
+    parser.add_argument("--verbose", action="store_true", help="let the libraries log at INFO (the form "
+                        "compiler's commands, FFCx, UFL, dolfinx, numba); quiet (warnings only) without it")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     p = sub.add_parser("check", help="validate a scene and print it resolved, with derived quantities")
     _scene_args(p)
@@ -90,6 +92,8 @@ def build_parser():
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
+    from .log_levels import configure
+    configure(args.verbose)
     from . import commands
     try:
         return getattr(commands, "cmd_" + args.command)(args) or 0
