@@ -162,6 +162,7 @@ CASES = {
     "chung_ooi_oblique_wall": chung_ooi.oblique_wall_angles,
     "chung_ooi_spinning_wall": chung_ooi.spinning_wall,
     "chung_ooi_oblique_spheres": chung_ooi.oblique_spheres,
+    "chung_ooi_linear_oblique_wall": chung_ooi.linear_oblique_wall,
     "restitution_linear": restitution_linear,
     "restitution_hertz": restitution_hertz,
     "hertz_contact_duration": hertz_contact_duration,

@@ -332,6 +332,34 @@ def oblique_spheres(angle=45.0, radius_2=0.0025, density_2=4000.0, material="alu
     return recs
 
 
+def linear_oblique_wall(stiffness=1e10, radius=0.010, density=2800.0, v_n=1.0, v_t=0.5, mu=10.0,
+                        tangential_stiffness_ratio=2.0 / 7.0, steps_per_contact=20):
+    """Oblique impact of a sphere on a plane with the linear law and the Coulomb spring, e = 1:
+    v_x2 / v_t and w_2 r / v_t, 1 % (of v_t where the expected value is 0).
+    Sticking (k_t/K = 2/7 or 8/7, mu above the largest F_t/F_n = (k_t/K)(v_t/v_n) or its cosine-
+    weighted peak): the contact point's tangential velocity swings at sqrt(k_t/m_t), m_t = 2/7 m,
+    for pi sqrt(m/K) and leaves at v_t cos(pi sqrt(7/2 k_t/K)), the spring back at zero when F_n is
+    (Di Maio & Di Renzo 2004). Sliding throughout ((k_t/K) v_t/v_n > mu and v_t > 7 mu v_n): the
+    impulse mu (1 + e) m v_n. Otherwise the records are reported without a tolerance."""
+    m = sphere_mass(radius, density)
+    law = LinearSpringDashpot(stiffness, 1.0, tangential_stiffness_ratio=tangential_stiffness_ratio)
+    dt = math.pi * math.sqrt(m / stiffness) / steps_per_contact
+    sim = impact(law, [radius], density, v_n, dt, wall=True, v_t=v_t, friction=CoulombFriction(mu))["sim"]
+    ratio = tangential_stiffness_ratio * v_t / v_n       # F_t/F_n while sticking, at its largest
+    harmonic = any(abs(tangential_stiffness_ratio - q * q * 2.0 / 7.0) < 1e-12 for q in (1, 2))
+    if harmonic and mu >= ratio:
+        kind, j = "sticking", 2.0 / 7.0 * m * (v_t - v_t * math.cos(math.pi * math.sqrt(3.5 * tangential_stiffness_ratio)))
+    elif ratio > mu and v_t > 7.0 * mu * v_n:
+        kind, j = "sliding", 2.0 * mu * m * v_n
+    else:
+        kind, j = "partial slip (no closed form)", float("nan")
+    tol = None if kind.startswith("partial") else 0.01
+    tag = f"linear k_t/K {tangential_stiffness_ratio:.4g} mu {mu:g} {steps_per_contact:g} steps {kind}"
+    return [record(f"{tag}: v_x / v_t", sim.v[0, 0] / v_t, 1.0 - j / (m * v_t), "-", tolerance=tol),
+            record(f"{tag}: w_y r / v_t", sim.w[0, 1] * radius / v_t, j * radius ** 2 / (0.4 * m * radius ** 2) / v_t,
+                   "-", tolerance=tol)]
+
+
 def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
     """Chung & Ooi (2011) Tests 1-4 and two differently sized spheres of different density, for the
     laws that apply: elastic normal impacts (Hertz: glass, limestone, aluminium and magnesium alloy;
@@ -344,6 +372,10 @@ def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
     for material in ("aluminium_alloy", "magnesium_alloy"):
         recs += elastic_normal(material=material, radius=0.10, speed=0.2, wall=True)
     recs += elastic_normal(law="linear") + elastic_normal(law="linear", wall=True)
+    for n in (9, 20):
+        recs += linear_oblique_wall(steps_per_contact=n)
+        recs += linear_oblique_wall(tangential_stiffness_ratio=8.0 / 7.0, steps_per_contact=n)
+        recs += linear_oblique_wall(mu=0.05, steps_per_contact=n)
     recs += elastic_normal(radius_2=0.005, density_2=5600.0)
     for law in ("linear", "hooke", "hertz"):
         for e in restitutions:
