@@ -201,16 +201,20 @@ def test_oblique_impact_of_two_spheres_of_other_size_and_density(angle):
         assert got == pytest.approx(want, rel=0.01)
 
 
+@pytest.mark.parametrize("hooke", [False, True])
 @pytest.mark.parametrize("kt_ratio", [2.0 / 7.0, 8.0 / 7.0])
-def test_linear_impact_that_sticks_turns_the_contact_point(kt_ratio):
+def test_linear_impact_that_sticks_turns_the_contact_point(kt_ratio, hooke):
     """Linear law, mu = 10, e = 1, a sphere on a plane: the contact point's tangential velocity swings
     at sqrt(k_t/m_t), m_t = 2/7 m, for the normal contact time pi sqrt(m/K), so it leaves at
     v_c2 = v_t cos(pi sqrt(7/2 k_t/K)) (Di Maio & Di Renzo 2004); the tangential impulse 2/7 m
     (v_t - v_c2) gives v_x2 and w_2. For k_t/K = m^2 2/7 the spring is back at zero when F_n is
-    (no slip at the end): with the default 2/7, v_c2 = -v_t; with 8/7, +v_t."""
+    (no slip at the end): with the default 2/7, v_c2 = -v_t; with 8/7, +v_t. The same for granular
+    Hooke with k_t given."""
     k, r, rho, v_n, v_t, n = 1e10, 0.010, 2800.0, 1.0, 0.5, 50
     m = mass(r, rho)
     law = LinearSpringDashpot(k, 1.0, tangential_stiffness_ratio=kt_ratio)
+    if hooke:
+        law = GranularHooke(k_n=k, k_t=kt_ratio * k, gamma_n=0.0, gamma_t=0.0)
     sim = impact(law, [r], rho, v_n, math.pi * math.sqrt(m / k) / n, wall=True, v_t=v_t,
                  friction=CoulombFriction(10.0))["sim"]
     v_c2 = v_t * math.cos(math.pi * math.sqrt(3.5 * kt_ratio))
