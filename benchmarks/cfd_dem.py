@@ -94,7 +94,7 @@ def measure(loop, sim, steps, warmup):
     """Run ``warmup`` then ``steps`` gas steps; the figures of the timed ones (dict)."""
     loop.run(warmup)
     gas = loop.gas
-    t_sim0, timing0, split0 = gas.time, dict(loop.timing), gas.split()
+    t_sim0, timing0, split0, dem0 = gas.time, dict(loop.timing), gas.split(), loop.dem_substeps
     load0 = os.getloadavg()[0]
     t0 = _clock()
     loop.run(steps)
@@ -107,7 +107,7 @@ def measure(loop, sim, steps, warmup):
         "clock": "cpu" if _clock is time.process_time else "wall",
         "steps": steps, "warmup": warmup, "elapsed_s": elapsed, "simulated_s": simulated,
         "elapsed_s_per_simulated_s": elapsed / simulated,
-        "coupled_particle_steps_per_s": sim.n * steps * loop.params.substeps / elapsed,
+        "coupled_particle_steps_per_s": sim.n * (loop.dem_substeps - dem0) / elapsed,   # steps cut by numerics.cfl
         "cells": loop.n_cells, "particles": sim.n, "substeps": loop.params.substeps,
         "gas_dt_s": float(gas.dt.value), "load": [load0, load1],
         "loop_ms_per_step": {k: (loop.timing[k] - timing0[k]) * per for k in PARTS},
@@ -120,8 +120,8 @@ def measure(loop, sim, steps, warmup):
 def show(r, log=print):
     loop_ms, g = r["loop_ms_per_step"], r["gas_split_ms_per_step"]
     total = sum(loop_ms.values())
-    log(f"  {r['steps']} gas steps ({r['warmup']} warm-up steps before, untimed) of {r['gas_dt_s']:g} s with "
-        f"{r['substeps']} DEM sub-steps, {r['cells']} cells, {r['particles']} particles: {r['elapsed_s']:.2f} s "
+    log(f"  {r['steps']} gas steps ({r['warmup']} warm-up steps before, untimed), the last of {r['gas_dt_s']:g} s, "
+        f"of up to {r['substeps']} DEM sub-steps (numerics.cfl), {r['cells']} cells, {r['particles']} particles: {r['elapsed_s']:.2f} s "
         f"{r['clock']} for {r['simulated_s']:.4g} s simulated -> {r['elapsed_s_per_simulated_s']:.0f} s per "
         f"simulated s, "
         f"{r['coupled_particle_steps_per_s']:.3e} coupled particle-steps/s; load {r['load'][0]:.2f} -> "
