@@ -256,6 +256,7 @@ class TFMRun:
             dt_cuts=int(np.sum(cuts)), lu_factorisations=int(solver.factorisations),
             wall_split_s={k: round(v, 3) for k, v in self.timing.items()},
             solids_volume_m2_per_m=self.tfm_result.solids_balance(),
+            alpha_s_negatives_removed_m2_per_m=float(solver.positivity.removed),
             alpha_s_range=[float(np.min(series["alpha_s_min"])), float(np.max(series["alpha_s_max"]))] if steps else None,
             theta_min_m2_per_s2=float(np.min(series["theta_min"])) if steps else None,
             drag=params.closures.drag, granular_temperature=params.closures.granular_temperature.effect,

@@ -126,12 +126,13 @@ class Numerics:
                                  "2026-12-17)", rule=r.one_of("upwind-viscosity", "supg"))
     tfm_solids_advection: str = key("upwind-viscosity", doc="TFM stabilisation of the solids advection: "
                                     "'upwind-viscosity' (isotropic alpha_s rho_s |u_s| h / 4; written to result.nc "
-                                    "as solids_viscosity_artificial) or 'supg' (consistent, but alone not yet stable "
-                                    "for the dilute solids of a jet: docs/tfm.md)", rule=r.one_of("upwind-viscosity", "supg"))
-    tfm_solids_transport: str = key("upwind", doc="TFM solids-fraction transport: 'upwind' (first order, DG0) or "
-                                    "'muscl' (limited linear reconstruction, Barth-Jespersen, lagged slopes; second "
-                                    "order where smooth; serial runs only; experimental: its runs of zhao2008-slot "
-                                    "stop within 0.07 s on alpha_s = -1e-10, docs/tfm.md)", rule=r.one_of("upwind", "muscl"))
+                                    "as solids_viscosity_artificial), 'supg' (consistent, but alone not stable "
+                                    "for the dilute solids of a jet) or 'supg-dilute-viscosity' (SUPG where "
+                                    "alpha_s >= 0.12, blended into the upwind viscosity below: docs/tfm.md)", rule=r.one_of("upwind-viscosity", "supg", "supg-dilute-viscosity"))
+    tfm_solids_transport: str = key("muscl", doc="TFM solids-fraction transport: 'muscl' (the default since "
+                                    "2026-12-18: limited linear reconstruction, vertex-based Barth-Jespersen limiter, "
+                                    "lagged slopes; bounded, second order where smooth; serial runs only) or 'upwind' "
+                                    "(first order, DG0; needed under MPI)", rule=r.one_of("upwind", "muscl"))
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())

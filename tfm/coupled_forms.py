@@ -74,6 +74,10 @@ the P2 node spacing h/2. Without it the Galerkin P2 advection of the nearly invi
 (and of the jet) has cell Peclet numbers of 10^2-10^4 and the virtual particles above a bed surface
 develop grid-scale velocities that grow without bound (|u_s| 0.2 -> 190 m/s in 0.02 s)."""
 
+DILUTE_FRACTION = 0.12
+"""alpha_s below which the solids advection 'supg-dilute-viscosity' blends SUPG into the upwind
+viscosity (``dilute_weight``)."""
+
 SLIP_FLOOR = 1e-8
 """Added (squared) under the slip's square root: |u_g - u_s| is smooth at zero slip."""
 
@@ -152,9 +156,23 @@ def artificial_viscosities(closures, alpha_s, u_g, u_s, h, rho_g, rho_s, gas_adv
     out = {"solids": SOLIDS_VISCOSITY_FLOOR * a}
     if solids_advection == "upwind-viscosity":
         out["solids"] = out["solids"] + upwind_viscosity(a, rho_s, u_s, h)
+    elif solids_advection == "supg-dilute-viscosity":
+        out["solids"] = out["solids"] + dilute_weight(alpha_s) * upwind_viscosity(a, rho_s, u_s, h)
     if gas_advection == "upwind-viscosity":
         out["gas"] = upwind_viscosity(1.0 - alpha_s, rho_g, u_g, h)
     return out
+
+
+def dilute_weight(alpha_sn):
+    """w = (1 - alpha_s^n / DILUTE_FRACTION)^2 below DILUTE_FRACTION, 0 above: the share of the upwind
+    viscosity (and 1 - w that of SUPG) in the solids advection 'supg-dilute-viscosity'. Where the
+    solids are (alpha_s >= 0.05: bed, spout, fountain core) their advection is stabilised by SUPG
+    alone (consistent); in the dilute limit, down to the floor-fraction "virtual" particles of the
+    freeboard, whose pressureless, nearly inviscid momentum SUPG alone let grow to 10^3 m/s
+    (docs/tfm.md), by the upwind viscosity, as the first-order schemes of twoPhaseEulerFoam and
+    MFiX treat them."""
+    x = ufl.max_value(1.0 - alpha_sn / DILUTE_FRACTION, 0.0)
+    return x * x
 
 
 def upwind_viscosity(alpha_n, rho, u_n, h):
@@ -221,6 +239,8 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
                - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
     if solids_advection == "upwind-viscosity":
         sigma_s = sigma_s + upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
+    elif solids_advection == "supg-dilute-viscosity":
+        sigma_s = sigma_s + dilute_weight(alpha_sn) * upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
 
     tau_g = gas_stress(alpha_g, c.mu_g, u_g)
     if gas_advection == "upwind-viscosity":
@@ -244,12 +264,14 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
         solids += sink(k_s, u_s, v_s) * dx
     if f_s is not None:
         solids -= ufl.inner(f_s, v_s) * dx
-    if solids_advection == "supg":
+    if solids_advection in ("supg", "supg-dilute-viscosity"):
         r_s = solids_strong_residual(u_s, u_sn, p, a, alpha_s, beta, u_g, c)
         if k_s is not None:
             r_s = r_s + k_s * u_s
         if f_s is not None:
             r_s = r_s - f_s
+        if solids_advection == "supg-dilute-viscosity":
+            r_s = (1.0 - dilute_weight(alpha_sn)) * r_s
         solids += streamline_upwind(a_n, c.rho_s, mu_s, beta, u_sn, h, c.dt, v_s, r_s, dx)
     n = ufl.FacetNormal(extract_domain(w))
     if ds_periodic is not None:

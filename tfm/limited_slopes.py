@@ -5,22 +5,30 @@ For each cell K the least-squares gradient over its face neighbours j (Barth 199
 
     G_K = argmin sum_j (a_K + G . (x_j - x_K) - a_j)^2,
 
-limited by Barth & Jespersen (AIAA 89-0366, 1989): phi_K = min over the facets f of K of
-min(1, (M_K - a_K)/(G . (x_f - x_K))) where G . (x_f - x_K) > 0, (m_K - a_K)/(G . (x_f - x_K)) where
-< 0, with M_K, m_K the largest and smallest a over K and its neighbours; s_K = phi_K G_K. The
-reconstructed facet values a_K + s_K . (x_f - x_K) then lie within the neighbours' range (so in
-[0, alpha_max] for a bounded field). The slopes are of the old state and enter the implicit upwind
-flux multiplicatively: the facet value of cell K is alpha_K^(n+1) (1 + q_K . (x_f - x_K)) with the
-relative slope q_K = s_K / alpha_K^n, whose factor is >= 0 by the limiter. The flux stays linear in
-the new alpha_s with non-negative coefficients, so the transport matrix keeps the M-matrix signs of
-first-order upwind (alpha_s >= 0 for any dt) and is conservative; it is second order where the field
-is smooth, first order where the limiter acts. (An additive correction alpha^(n+1) + s . (x_f - x_K)
-drained nearly empty cells below zero: alpha_s = -1.0e-10 at t = 0.064 s of zhao2008-slot.)
+limited at the vertices of K (the vertex-based form of the Barth & Jespersen 1989 limiter; Kuzmin
+2010): phi_K = min over the vertices v of K of min(1, (M_v - a_K)/(G . (x_v - x_K))) where
+G . (x_v - x_K) > 0, (m_v - a_K)/(G . (x_v - x_K)) where < 0, with M_v, m_v the largest and smallest
+a over the cells that share v (m_v no lower than 0); s_K = phi_K G_K. The reconstruction
+a_K + s_K . (x - x_K) is linear along each facet, so bounding it at the vertices bounds it at every
+point of every facet: within the range of the cells around, and >= 0. (Limited at the facet
+midpoints only, the face values at the facet ends fell below zero, the implicit flux then had
+coefficients of the wrong sign and a zhao2008-slot start made alpha_s = -1.5e-8 per step of 4e-6 s.)
+For a linear field the vertex values lie within the range of the cells around each interior
+vertex, so the limiter leaves the exact gradient there (second order where the field is smooth).
+
+The slopes are of the old state and enter the implicit upwind flux multiplicatively: the facet
+value of cell K is alpha_K^(n+1) (1 + q_K . (x - x_K)) with the relative slope q_K = s_K / alpha_K^n,
+whose factor is >= 0 on the whole facet by the limiter. The flux stays linear in the new alpha_s
+with non-negative coefficients, so the transport matrix keeps the M-matrix signs of first-order
+upwind (alpha_s >= 0 for any dt) and is conservative; it is second order where the field is smooth,
+first order where the limiter acts. (An additive correction alpha^(n+1) + s . (x_f - x_K) drained
+nearly empty cells below zero: alpha_s = -1.0e-10 at t = 0.064 s of zhao2008-slot.)
 """
 from __future__ import annotations
 
 import numpy as np
 from dolfinx import fem
+from dolfinx.mesh import compute_midpoints
 
 
 EMPTY_CELL = 1e-6
@@ -46,18 +54,21 @@ class LimitedSlopes:
         self._v_dof = np.array([V0.dofmap.cell_dofs(k)[0] for k in range(n_cells)])
         self.centres = V0.tabulate_dof_coordinates()[self._v_dof, :2]
         self.centre.x.array.reshape(-1, 2)[self._v_dof] = self.centres
-        facet_mid = _facet_midpoints(mesh)
         per = c2f.links(0).size
-        self.facet_offsets = np.zeros((n_cells, per, 2))
         self.neighbours = np.full((n_cells, per), -1, dtype=np.int64)
         for k in range(n_cells):
             for i, f in enumerate(c2f.links(k)):
-                self.facet_offsets[k, i] = facet_mid[f] - self.centres[k]
                 cells = f2c.links(f)
                 other = cells[cells != k]
                 if other.size:
                     self.neighbours[k, i] = other[0]
         self.has = self.neighbours >= 0
+        mesh.topology.create_connectivity(tdim, 0)
+        c2v = mesh.topology.connectivity(tdim, 0)
+        self.vertices = np.array([c2v.links(k) for k in range(n_cells)], dtype=np.int64)
+        corners = compute_midpoints(mesh, 0, self.vertices.ravel().astype(np.int32))[:, :2]
+        self.vertex_offsets = corners.reshape(n_cells, -1, 2) - self.centres[:, None, :]
+        self.n_vertices = int(self.vertices.max()) + 1
         nb = np.where(self.has, self.neighbours, 0)
         d = np.where(self.has[..., None], self.centres[nb] - self.centres[:, None, :], 0.0)
         self._d = d
@@ -74,24 +85,25 @@ class LimitedSlopes:
         self.slope.x.scatter_forward()
 
     def slopes(self, a):
-        """Barth-Jespersen-limited least-squares gradients of the cell values ``a`` (cell order; module
+        """Vertex-limited least-squares gradients of the cell values ``a`` (cell order; module
         docstring), (n_cells, 2)."""
         nb = np.where(self.has, self.neighbours, 0)
         diff = np.where(self.has, a[nb] - a[:, None], 0.0)
         grad = np.einsum("kil,kl->ki", self._inverse, np.einsum("kji,kj->ki", self._d, diff))
-        hi = np.maximum(a, np.where(self.has, a[nb], -np.inf).max(axis=1))
-        lo = np.minimum(a, np.where(self.has, a[nb], np.inf).min(axis=1))
-        delta = np.einsum("kji,ki->kj", self.facet_offsets, grad)
+        lo, hi = self.vertex_bounds(a)
+        delta = np.einsum("kji,ki->kj", self.vertex_offsets, grad)
         with np.errstate(divide="ignore", invalid="ignore"):
-            up = np.where(delta > 1e-300, (hi - a)[:, None] / delta, np.inf)
-            down = np.where(delta < -1e-300, (lo - a)[:, None] / delta, np.inf)
+            up = np.where(delta > 1e-300, (hi - a[:, None]) / delta, np.inf)
+            down = np.where(delta < -1e-300, (lo - a[:, None]) / delta, np.inf)
         phi = np.clip(np.minimum(up, down).min(axis=1), 0.0, 1.0)
         return grad * phi[:, None]
 
-
-def _facet_midpoints(mesh):
-    """Midpoint (x, z) of every local facet, in facet index order."""
-    from dolfinx.mesh import compute_midpoints
-    tdim = mesh.topology.dim
-    n_facets = mesh.topology.index_map(tdim - 1).size_local + mesh.topology.index_map(tdim - 1).num_ghosts
-    return compute_midpoints(mesh, tdim - 1, np.arange(n_facets, dtype=np.int32))[:, :2]
+    def vertex_bounds(self, a):
+        """(m, M), each (n_cells, vertices per cell): the smallest (no lower than 0) and largest value
+        of ``a`` over the cells sharing each vertex of each cell."""
+        flat = self.vertices.ravel()
+        values = np.repeat(a, self.vertices.shape[1])
+        lo, hi = np.full(self.n_vertices, np.inf), np.full(self.n_vertices, -np.inf)
+        np.minimum.at(lo, flat, values)
+        np.maximum.at(hi, flat, values)
+        return np.maximum(lo[self.vertices], 0.0), hi[self.vertices]

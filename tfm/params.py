@@ -21,7 +21,7 @@ ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
 SOLIDS_TRANSPORT = ("upwind", "muscl")
 """Solids-fraction facet values: first-order upwind, or the limited linear reconstruction of
 tfm.limited_slopes (second order where smooth)."""
-ADVECTION = ("upwind-viscosity", "supg")
+ADVECTION = ("upwind-viscosity", "supg", "supg-dilute-viscosity")
 """Stabilisation of a phase's momentum advection (tfm.coupled_forms): an isotropic artificial viscosity
 alpha rho UPWIND_VISCOSITY |u| h (inconsistent: it stays when the mesh is refined only as h), or
 streamline-upwind Petrov-Galerkin (consistent: the strong residual tested along the streamlines)."""

@@ -76,12 +76,18 @@ from tfm.closures.granular_viscosity import VISCOSITIES
 from tfm.coupled_forms import artificial_viscosities, coupled_residual, exchange_coefficient, momentum_fraction
 from tfm.front_back_walls import gas_sink_coefficient, solids_sink_coefficient
 from tfm.limited_slopes import LimitedSlopes
+from tfm.positive_fraction import PositiveFraction
 from tfm.granular_energy_step import GranularEnergyStep
 from tfm.theta_bounds import theta_cap
 from tfm.params import ELEMENTS, GranularTemperaturePDE, TFMParams, WallJohnsonJackson, WallNoSlip
 
-BOUND_TOL = 1e-10
-"""A step whose alpha_s falls below 0 by more than this is rejected (dt cut)."""
+BOUND_TOL = 1e-8
+"""A step whose alpha_s falls below 0 by more than this is rejected (dt cut). It is what the Newton
+test of the alpha_s rows can guarantee: their block converges at ||F|| <= NEWTON_BLOCK_ATOL x
+(alpha_max A/dt per row) x sqrt(rows) (tfm.block_convergence), a residual that one cell's alpha_s
+error e meets with e A/dt, so e <= NEWTON_BLOCK_ATOL alpha_max sqrt(cells): 6.5e-9 on 10^4 cells.
+A tighter bound rejects states the solver calls converged (the limited transport, muscl, left
+alpha_s = -1.0e-10 at every dt against the earlier bound of 1e-10)."""
 
 OVERPACK_TOL = 1e-3
 """A step whose alpha_s exceeds alpha_max by more than this is rejected (dt cut). The packing limit is
@@ -307,7 +313,8 @@ class TFMSolver:
         else:
             self._theta_expr = fem.Expression(self._algebraic_theta(),
                                               self.theta.function_space.element.interpolation_points())
-        self._alpha_dofs = self.W.sub(3).collapse()[1]
+        Q_alpha, self._alpha_dofs = self.W.sub(3).collapse()
+        self.positivity = PositiveFraction(Q_alpha, self._alpha_dofs)
 
     # ---- set-up -----------------------------------------------------------------------------
     def _facets(self, tag):
@@ -554,7 +561,8 @@ class TFMSolver:
         """The solver state as plain arrays (checkpoint): local dofs of w_n and Theta, t, dt and the
         count of accepted steps since the last cut (when dt grows back), so a restart steps as the run did."""
         return {"w": self.w_n.x.array.copy(), "theta": self.theta.x.array.copy(),
-                "t": np.array(self.t), "dt": np.array(self.dt), "accepted_in_row": np.array(self._accepted_in_row)}
+                "t": np.array(self.t), "dt": np.array(self.dt), "accepted_in_row": np.array(self._accepted_in_row),
+                "negatives_removed": np.array(self.positivity.removed)}
 
     def load_state(self, arrays):
         """Restore a state written by ``state_arrays`` (same mesh and partition)."""
@@ -566,6 +574,7 @@ class TFMSolver:
         self.theta.x.array[:] = arrays["theta"]
         self.t, self.dt = float(arrays["t"]), float(arrays["dt"])
         self._accepted_in_row = int(arrays.get("accepted_in_row", 0))
+        self.positivity.removed = float(arrays.get("negatives_removed", 0.0))
 
     # ---- stepping ---------------------------------------------------------------------------
     def _set_inlet(self, t):
@@ -641,6 +650,8 @@ class TFMSolver:
                                    f"The state is that of t = {self.t:.6g} s.")
 
     def _accept(self, dt, iterations, cuts):
+        self.positivity.apply(self.w.x.array)   # the Newton tolerance's negatives, conservatively
+        self.w.x.scatter_forward()
         self.t += dt
         if self.transported_theta:  # Theta^(n+1) from the new state, then the new state becomes old
             self.granular_energy.step()

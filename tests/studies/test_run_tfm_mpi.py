@@ -22,7 +22,8 @@ ARGS = ["run", "zhao2008-slot", "--model", "tfm",
         "--set", "effects.granular-temperature-pde=off", "--set", "effects.granular-temperature-algebraic=on",
         "--set", "numerics.mesh_ratio=25", "--set", "numerics.inlet_cells=2", "--set", "numerics.dt_gas=5e-4",
         "--set", "numerics.average_start=0", "--set", "numerics.end_time=0.003",
-        "--set", "numerics.tfm_initial_fraction=0.59", "--set", "outputs.snapshot_interval=0.003"]
+        "--set", "numerics.tfm_initial_fraction=0.59", "--set", "outputs.snapshot_interval=0.003",
+        "--set", "numerics.tfm_solids_transport=upwind"]   # the limited slopes run in serial only
 
 
 def _spoutbed(out, ranks):

@@ -2,8 +2,8 @@
 
 What is checked here, and against what:
 - solids volume in a closed box (both element pairs, algebraic and transported Theta) is conserved to round-off by the coupled step (exact discrete
-  identity of the DG0 upwind transport: interior fluxes cancel), with 0 <= alpha_s <= alpha_max up to
-  the Newton tolerance (BOUND_TOL = 1e-10) and Theta >= 0 at every step: 30 steps here, the 1000-step
+  identity of the DG0 upwind transport: interior fluxes cancel), with 0 <= alpha_s <= alpha_max
+  (the negatives the Newton tolerance leaves removed conservatively) and Theta >= 0 at every step: 30 steps here, the 1000-step
   column is a validate run in test_coupled_physics.py.
 - the adaptive step raises TFMStepError with the time and the floor in its message, keeping the last
   accepted state, when Newton cannot converge even at dt_min;
@@ -25,9 +25,9 @@ ALGEBRAIC = Closures(granular_temperature=GranularTemperatureAlgebraic())
 TRANSPORTED = Closures(granular_temperature=GranularTemperaturePDE())
 
 
-def settling_params(dt=1e-3, dt_min=1e-7, element="P2-P1", closures=ALGEBRAIC):
+def settling_params(dt=1e-3, dt_min=1e-7, element="P2-P1", closures=ALGEBRAIC, transport="upwind"):
     return TFMParams(closures=closures, solids_wall=WallNoSlip(), time=TimeStepping(dt=dt, t_end=1.0, dt_min=dt_min),
-                     initial_alpha_s=0.4, bed_height=0.03, element=element)
+                     initial_alpha_s=0.4, bed_height=0.03, element=element, solids_transport=transport)
 
 
 @pytest.fixture(scope="module")
@@ -35,9 +35,13 @@ def box():
     return rectangle_bundle(0.02, 0.06, 4, 12)
 
 
-@pytest.mark.parametrize("element, closures", [("P2-P1", ALGEBRAIC), ("P1-P1", ALGEBRAIC), ("P1-P1", TRANSPORTED)])
-def test_closed_box_conserves_solids_and_stays_bounded(box, element, closures):
-    solver = TFMSolver(box.mesh, box.facet_tags, settling_params(element=element, closures=closures))
+@pytest.mark.parametrize("element, closures, transport", [("P2-P1", ALGEBRAIC, "upwind"), ("P1-P1", ALGEBRAIC, "upwind"),
+                                                       ("P1-P1", TRANSPORTED, "upwind"), ("P1-P1", TRANSPORTED, "muscl")])
+def test_closed_box_conserves_solids_and_stays_bounded(box, element, closures, transport):
+    """The accepted states have alpha_s >= 0 exactly (tfm.positive_fraction removes the Newton
+    tolerance's negatives conservatively), for first-order and limited transport."""
+    solver = TFMSolver(box.mesh, box.facet_tags, settling_params(element=element, closures=closures,
+                                                                 transport=transport))
     solver.patch_bed()
     volume = solver.alpha_values().sum()  # uniform crossed mesh: equal cell areas
     lo, hi, theta_lo, drift = 1.0, 0.0, 0.0, 0.0
@@ -50,7 +54,7 @@ def test_closed_box_conserves_solids_and_stays_bounded(box, element, closures):
     print(f"\n{element} {closures.granular_temperature.effect}: 30 coupled steps to t = {solver.t:.4f} s: relative solids drift {drift:.1e}, "
           f"alpha_s in [{lo:.2e}, {hi:.5f}], min Theta {theta_lo:.1e}")
     assert drift < 1e-12
-    assert lo >= -BOUND_TOL and hi <= 0.65
+    assert lo >= 0.0 and hi <= 0.65
     assert theta_lo >= 0.0
     assert hi > 0.5  # the bed compacted
 
