@@ -2,7 +2,8 @@
 
 Figures (PNG) are embedded as base64 data URIs and tables (CSV, headers ``name [unit]``) as HTML
 tables, so the page travels alone. When DIR holds the index.json of `spoutbed compare`, its order,
-captions, runs and command are used; otherwise every *.png and *.csv under DIR, by path. The page
+captions, runs, command and warnings (runs not comparable as they stand, measured points left out)
+are used; otherwise every *.png and *.csv under DIR, by path. The page
 is written atomically to DIR/report.html (or FILE); the page is a jinja2 template: first the key
 numbers (KEY_TABLES: costs, errors with their standard errors, which runs differ), then the
 figures, then the other tables, numbers to DIGITS significant digits. A folder without figures or
@@ -43,6 +44,7 @@ TEMPLATE = jinja2.Environment(autoescape=True).from_string("""<!doctype html>
 {% if s.command %}<p>Regenerate with <code>{{ s.command }}</code></p>{% endif %}
 {% if s.runs %}<p>Runs: {% for r in s.runs %}<code>{{ r }}</code>{% if not loop.last %}, {% endif %}{% endfor %}
 {%- if s.data %}; data: {{ s.data | join(", ") }}{% endif %}</p>{% endif %}
+{% if s.warnings %}<h2>Warnings</h2><ul>{% for w in s.warnings %}<li>{{ w }}</li>{% endfor %}</ul>{% endif %}
 {% if s.key_tables %}<h2>Key numbers</h2>{% for t in s.key_tables %}{{ table(t) }}{% endfor %}{% endif %}
 {% if s.figures %}<h2>Figures</h2>{% for f in s.figures %}
 <figure><img alt="{{ f.name }}" src="data:image/png;base64,{{ f.data }}"><figcaption>{{ f.caption }} <code>{{ f.name }}</code></figcaption></figure>
@@ -98,7 +100,7 @@ def table_html(path, caption) -> str:
 def section(figs, tabs, index, heading="", note="") -> dict:
     """One part of the page: the key tables (KEY_TABLES), the figures, then every other table."""
     return {"heading": heading, "note": note, "command": index.get("command"), "runs": index.get("runs", []),
-            "data": index.get("data", []),
+            "data": index.get("data", []), "warnings": index.get("warnings", []),
             "key_tables": [t for t in tabs if t[0].name in KEY_TABLES],
             "other_tables": [t for t in tabs if t[0].name not in KEY_TABLES],
             "figures": [{"name": p.name, "caption": c, "data": base64.b64encode(p.read_bytes()).decode("ascii")}

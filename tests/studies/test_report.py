@@ -18,6 +18,7 @@ def _folder(tmp_path, with_index):
     if with_index:
         (d / "index.json").write_text(json.dumps({
             "command": "spoutbed compare a b --out cmp", "runs": ["a", "b"], "data": ["seed-reported"],
+            "warnings": ["runs that are not comparable as they stand: b: particles.count = 3000 <small>"],
             "figures": [{"file": "axial.png", "caption": "Axial profiles (like seed 002 Fig. 2)."}],
             "tables": [{"file": "table.csv", "caption": "Runs."}]}))
     return d, png
@@ -31,6 +32,8 @@ def test_page_embeds_figures_and_tables(tmp_path, capsys):
     assert "<th>fountain height [m]</th>" in page and "<td>0.15</td>" in page
     assert "dem&lt;x&gt;" in page and "like seed 002 Fig. 2" in page
     assert "spoutbed compare a b --out cmp" in page
+    warn, keys = page.index("<h2>Warnings</h2>"), page.index("<h2>Key numbers</h2>")
+    assert warn < keys and "particles.count = 3000 &lt;small&gt;" in page[warn:keys]
     assert 'src="http' not in page and 'src="axial.png' not in page
     assert "report.html" in capsys.readouterr().out
 
