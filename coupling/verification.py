@@ -6,7 +6,7 @@ Each case takes keyword overrides (diameter m, density kg/m3, drag effect name, 
 a minute or more; ``spoutbed verify`` runs them as ``coupling.NAME`` (studies/verify.py) and
 tests/coupling/test_coupling_verification.py calls the same functions.
 
-The gas lives on a 2D x-z rectangle (coupling.rectangle_mesh) of a pseudo-2D bed of depth D;
+The gas lives on a 2D x-z rectangle (meshes.rectangle) of a pseudo-2D bed of depth D;
 particles are 3D with y across the depth. Air: rho_g 1.225 kg/m3, mu_g 1.7894e-5 Pa s (GasParams).
 """
 from __future__ import annotations
@@ -18,11 +18,11 @@ import ufl
 from dolfinx import fem
 
 from coupling.cfd_dem_loop import CfdDem
-from coupling.drag import ergun_pressure_gradient, jit_law, law_for
+from common.closures.drag import ergun_pressure_gradient, jit_law, law_for
 from coupling.momentum_exchange import EPS_MAX_DRAG
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 from coupling.prescribed_particles import ExplicitParticles
-from coupling.rectangle_mesh import tagged_rectangle
+from meshes.rectangle import tagged_rectangle
 from dem.verification import record
 
 GRAVITY = 9.81
@@ -62,7 +62,7 @@ def minimum_fluidisation_velocity(drag, eps, d, rho_p, rho_g, mu_g, g=GRAVITY):
 
 
 def _inlet_pressure(gas):
-    """Mean pressure on the P1 dofs of the floor z = 0 (the INLET of coupling.rectangle_mesh)."""
+    """Mean pressure on the P1 dofs of the floor z = 0 (the INLET of meshes.rectangle)."""
     coords = gas.Q.tabulate_dof_coordinates()
     return float(gas.p.x.array[np.isclose(coords[:, 1], 0.0)].mean())
 

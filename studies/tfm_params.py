@@ -4,7 +4,7 @@ Only the scene's TFM effects (studies.effects.for_model) are built, each into it
 with the parameters the scene gave (defaults of studies/effect_catalog.py filled in):
 
   group (effect_catalog)   scene effect                        tfm.params
-  drag                     drag-gidaspow, -ergun, ...          Closures.drag (coupling.drag.DRAG_LAWS)
+  drag                     drag-gidaspow, -ergun, ...          Closures.drag (common.closures.drag.DRAG_LAWS)
   granular-temperature     granular-temperature-pde            GranularTemperaturePDE (tfm.granular_energy_step)
                            granular-temperature-algebraic      GranularTemperatureAlgebraic
   radial-distribution      radial-distribution-lun             Closures.radial_distribution
@@ -40,13 +40,13 @@ particles.count at particles.static_fraction (studies.derived, as `spoutbed chec
 
 What the engine cannot do is refused here, before any meshing, as studies.errors.NotAvailable
 (exit 3) naming the scene key: geometries other than the planar pseudo-2D slot (geometry.kind
-'axisymmetric' and '3d'), drag laws without a definition in coupling.drag. Nothing is ever
+'axisymmetric' and '3d'), drag laws without a definition in common.closures.drag. Nothing is ever
 replaced silently. Values the engine rejects (e.g. an initial fraction
 above the packing limit) are SceneErrors naming the scene key.
 """
 from __future__ import annotations
 
-from coupling.drag import DRAG_LAWS
+from common.closures.drag import DRAG_LAWS
 from tfm import params as tp
 
 from .effects import for_model
@@ -125,7 +125,7 @@ def closures(scene) -> tp.Closures:
     effects = for_model(scene.effects, "tfm")
     drag = _in_group(effects, "drag")
     if drag.name not in DRAG_LAWS:
-        raise NotAvailable(f"effects.{drag.name}: no definition in coupling.drag (known: "
+        raise NotAvailable(f"effects.{drag.name}: no definition in common.closures.drag (known: "
                            f"{', '.join(DRAG_LAWS)}). Nothing was written")
     viscosity = _in_group(effects, "frictional-viscosity")
     pressure = _in_group(effects, "frictional-pressure")

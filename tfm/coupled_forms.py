@@ -42,8 +42,8 @@ packing limit the solids pressure has the soft bound of tfm.closures.frictional_
 """
 import ufl
 
-from coupling.drag import law_for
-from coupling.math_ops import UFL_OPS
+from common.closures.drag import law_for
+from common.closures.math_ops import UFL_OPS
 from tfm.closures.frictional_stress import (frictional_pressure_johnson_jackson, frictional_pressure_ktgf,
                                             frictional_viscosity_schaeffer, frictional_viscosity_srivastava_sundaresan,
                                             packing_pressure)

@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Optional, Union
 
-from coupling.drag import DRAG_LAWS
+from common.closures.drag import DRAG_LAWS
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}

@@ -65,7 +65,7 @@ from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, c
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from coupling.fast_assembly import FastMatrix, supported as fast_assembly_supported
+from common.fem.fast_assembly import FastMatrix, supported as fast_assembly_supported
 from meshes import tags
 from tfm.block_convergence import BlockConvergence
 from tfm.closures.algebraic_temperature import algebraic_granular_temperature

@@ -19,7 +19,7 @@ from dolfinx.nls.petsc import NewtonSolver
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from coupling.cellwise import CellwiseFields
+from common.fem.cellwise import CellwiseFields
 from dem.verification import record
 from tfm.closures import (algebraic_temperature, frictional_stress, granular_energy, granular_viscosity,
                           johnson_jackson_wall, radial_distribution, solids_pressure, strain_rate)
@@ -168,7 +168,7 @@ class HaffCooling:
 
     def __init__(self, diameter=2.03e-3, density=2380.0, restitution=0.9, alpha_s=0.5, theta_0=0.01,
                  t_end=0.02, alpha_max=0.65):
-        from coupling.rectangle_mesh import tagged_rectangle
+        from meshes.rectangle import tagged_rectangle
         from tfm.params import Closures, Gas, GranularTemperaturePDE, Particles, TFMParams, WallNoSlip
         from tfm.solver import TFMSolver
 
@@ -428,7 +428,7 @@ def front_back_inlet_pressure(gap, viscosity=1e-3, velocity=0.2, density=1.0, he
     """Inlet-mean gas pressure (Pa) of gas alone driven up a slip-walled column 0.01 m wide and
     ``height`` high between front and back walls ``gap`` apart (None: no such walls), after ``steps``
     steps of 2e-3 s (many relaxation times rho D^2/(12 mu)); P1-P1, the production forms."""
-    from coupling.rectangle_mesh import tagged_rectangle
+    from meshes.rectangle import tagged_rectangle
     from meshes import tags
     from tfm.params import Closures, Gas, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallFreeSlip
     from tfm.solver import TFMSolver

@@ -20,7 +20,7 @@ def test_jet_85_m_per_s_narrow_inlet_stays_finite(capsys):
 
 
 def test_model_b_rest_state_is_hydrostatic():
-    from coupling.rectangle_mesh import tagged_rectangle
+    from meshes.rectangle import tagged_rectangle
     msh, ft = tagged_rectangle(0.02, 0.05, 4, 10)
     gas = VansGas(msh, ft, GasParams(model="B", inlet_velocity=0.0, dt=1e-3, depth=0.01))
     gas.set_void_fraction(np.full(gas.eps.x.array.size, 0.5), first=True)
@@ -33,13 +33,13 @@ def test_model_b_rest_state_is_hydrostatic():
 
 def test_iterative_solvers_agree_with_lu():
     """The iterative solvers (coupling.krylov: GMRES predictor, CG correction, both with
-    Eisenstat-SSOR; matrices and vectors assembled by coupling.fast_assembly) against the direct
+    Eisenstat-SSOR; matrices and vectors assembled by common.fem.fast_assembly) against the direct
     reference (MUMPS LU for predictor and correction, dolfinx's assembly; the pressure is a sparse
     Cholesky in both): after 40 steps of a jet with a packed region (beta > 0, eps < 1) the
     velocity and pressure agree to well below the discretisation error (1e-7 relative; measured
     5.2e-9 for u and 1.6e-11 for p at the solvers' rtol of 1e-10, where PETSc's SOR-GMRES and
     Jacobi-CG at 1e-9 left 1.7e-8 and 5.9e-11)."""
-    from coupling.rectangle_mesh import tagged_rectangle
+    from meshes.rectangle import tagged_rectangle
     fields = {}
     for solver in ("direct", "iterative"):
         msh, ft = tagged_rectangle(0.03, 0.06, 6, 12)
@@ -67,7 +67,7 @@ def test_particles_on_the_inlet_do_not_throttle_the_inflow():
     The interstitial speed on the inlet is U / 0.45."""
     import ufl
     from dolfinx import fem
-    from coupling.rectangle_mesh import tagged_rectangle
+    from meshes.rectangle import tagged_rectangle
     width, height, u_sup = 0.03, 0.06, 2.0
     msh, ft = tagged_rectangle(width, height, 6, 12)
     gas = VansGas(msh, ft, GasParams(inlet_velocity=u_sup, dt=2e-4, depth=0.01))
@@ -87,9 +87,9 @@ def test_fallback_solvers_agree_with_the_fast_path(monkeypatch):
     """Parallel runs assemble by dolfinx and solve the predictor by PETSc's GMRES with SOR
     (coupling.gas_vans._solver "gmres_sor"): forced here in serial by refusing the fast assembly
     for the vector forms, 20 steps of a jet into a packed region agree with the fast path
-    (coupling.fast_assembly + coupling.krylov) to 1e-7, as both agree with LU."""
-    from coupling import fast_assembly
-    from coupling.rectangle_mesh import tagged_rectangle
+    (common.fem.fast_assembly + coupling.krylov) to 1e-7, as both agree with LU."""
+    from common.fem import fast_assembly
+    from meshes.rectangle import tagged_rectangle
     supported = fast_assembly.supported
     fields = {}
     for path in ("fast", "fallback"):

@@ -5,7 +5,7 @@ from dolfinx import fem
 
 from coupling import interpolate as ip
 from coupling.particle_locate import build_cell_geometry, locate
-from coupling.rectangle_mesh import tagged_rectangle
+from meshes.rectangle import tagged_rectangle
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,7 @@ from dolfinx import fem
 from coupling import interpolate as ip
 from coupling.helmholtz_filter import HelmholtzFilter
 from coupling.particle_locate import build_cell_geometry, locate
-from coupling.rectangle_mesh import tagged_rectangle
+from meshes.rectangle import tagged_rectangle
 from coupling.void_fraction import clip, particle_volumes, raw_void_fraction
 
 DEPTH = 0.004

@@ -1,4 +1,4 @@
-"""A small tagged rectangle (x, z) for the coupling's verification cases and tests."""
+"""A small tagged rectangle (x, z) for the verification cases and tests of both models."""
 import numpy as np
 from dolfinx import mesh as dmesh
 from mpi4py import MPI

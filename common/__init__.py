@@ -1,0 +1,12 @@
+"""common: the floor below the models; imports nothing of the project above it.
+
+Subpackages, each a floor of its own that the models import:
+
+  common.closures   closures shared by both models, written once for UFL, numba and Python:
+                    ``drag`` (gas-particle drag laws), ``math_ops`` (the math namespaces)
+  common.fem        dolfinx helpers: ``fast_assembly`` (FFCx kernels from numba into PETSc),
+                    ``cellwise`` (a UFL expression evaluated at many states, one per DG0 cell)
+
+Layers (bottom to top; each imports only from below):
+common -> meshes -> dem -> coupling -> studies, and tfm on common and meshes (not dem, not coupling).
+"""

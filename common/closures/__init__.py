@@ -1,0 +1,1 @@
+"""Closures shared by the two models (TFM as UFL, CFD-DEM per particle in numba): drag, math_ops."""

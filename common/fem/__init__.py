@@ -1,0 +1,1 @@
+"""dolfinx helpers shared by the two models: fast_assembly, cellwise."""
