@@ -10,10 +10,6 @@ from dem import params as dp
 from .effects import for_model
 
 
-def _wall_or_default(values, name):
-    return values.get(name + "_wall", values[name])
-
-
 def contact_law(effects):
     """The chosen contact effect as a dem.params contact law."""
     if "contact-linear" in effects:

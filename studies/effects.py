@@ -35,7 +35,6 @@ class Effect:
     doc: str
     params: tuple = ()
     requires: tuple = ()
-    implemented: bool = False  # set by the engine that builds it; listed honestly by `spoutbed effects`
 
     def param(self, name):
         return next(p for p in self.params if p.name == name)

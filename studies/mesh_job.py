@@ -1,5 +1,4 @@
 """`spoutbed mesh`: build a scene's mesh and write it, its picture and its quality report."""
-import json
 import time
 
 from meshes.build import build_mesh
@@ -35,7 +34,3 @@ def quality_text(report) -> str:
             f"  smallest cell {report['h_min'] * 1e3:.3f} mm = {report['h_min_over_dp']:.2f} d_p, "
             f"largest {report['h_max'] * 1e3:.3f} mm = {report['h_max_over_dp']:.2f} d_p\n"
             f"  domain {report['domain_measure']:.6g} (analytic {report['analytic_measure']:.6g})")
-
-
-def quality_json(report) -> str:
-    return json.dumps(report, indent=2)

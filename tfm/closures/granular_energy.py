@@ -46,11 +46,6 @@ def conductivity_gidaspow(alpha_s, rho_s, d, theta, e, g0):
             + 2.0 * alpha_s ** 2 * rho_s * d * (1.0 + e) * g0 * ufl.sqrt(theta / math.pi))
 
 
-def stress_production(p_s, tau_s, grad_u):
-    """(-p_s I + tau_s) : grad u_s, production of fluctuation energy by the solids stress."""
-    return ufl.inner(-p_s * ufl.Identity(grad_u.ufl_shape[0]) + tau_s, grad_u)
-
-
 def viscous_stress(mu_s, lambda_s, D, trace=None):
     """tau_s = 2 mu_s D + (lambda_s - 2/3 mu_s) tr(D) I (MFIX guide); ``trace`` overrides tr D."""
     tr = ufl.tr(D) if trace is None else trace
