@@ -1,12 +1,14 @@
 """common: the floor below the models; imports nothing of the project above it.
 
-Subpackages, each a floor of its own that the models import:
+Modules and subpackages, each a floor of its own that the models import:
 
+  common.atomic     atomic file writes (stdlib only): below meshes and dem
   common.closures   closures shared by both models, written once for UFL, numba and Python:
                     ``drag`` (gas-particle drag laws), ``math_ops`` (the math namespaces)
   common.fem        dolfinx helpers: ``fast_assembly`` (FFCx kernels from numba into PETSc),
                     ``cellwise`` (a UFL expression evaluated at many states, one per DG0 cell)
 
 Layers (bottom to top; each imports only from below):
-common -> meshes -> dem -> coupling -> studies, and tfm on common and meshes (not dem, not coupling).
+common; meshes and dem, each on common alone; coupling (CFD-DEM) on those; tfm on common and
+meshes (not dem, not coupling); studies on all.
 """

@@ -1,4 +1,5 @@
-"""dem: numba soft-sphere DEM. Arrays in, arrays out; imports only numpy, numba and meshio.
+"""dem: numba soft-sphere DEM. Arrays in, arrays out; imports only numpy, numba, meshio
+and the project's floor common/ (atomic writes).
 
 Public API (one idea per module):
   dem.params            Material, LinearSpringDashpot, GranularHooke, HertzMindlin, CoulombFriction,
