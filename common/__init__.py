@@ -3,6 +3,7 @@
 Modules and subpackages, each a floor of its own that the models import:
 
   common.atomic     atomic file writes (stdlib only): below meshes and dem
+  common.verification_record  the record every engine's verification case returns
   common.closures   closures shared by both models, written once for UFL, numba and Python:
                     ``drag`` (gas-particle drag laws), ``math_ops`` (the math namespaces)
   common.fem        dolfinx helpers: ``fast_assembly`` (FFCx kernels from numba into PETSc),

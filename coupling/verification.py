@@ -2,7 +2,7 @@
 
 Each case takes keyword overrides (diameter m, density kg/m3, drag effect name, gas model "A"/"B",
 ...) and returns records {name, measured, expected, rel_error, unit, note, tolerance}
-(dem.verification.record). ``CASES`` maps case names to functions, ``SLOW`` names those that take
+(common.verification_record). ``CASES`` maps case names to functions, ``SLOW`` names those that take
 a minute or more; ``spoutbed verify`` runs them as ``coupling.NAME`` (studies/verify.py) and
 tests/coupling/test_coupling_verification.py calls the same functions.
 
@@ -23,7 +23,7 @@ from coupling.momentum_exchange import EPS_MAX_DRAG
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 from coupling.prescribed_particles import ExplicitParticles
 from meshes.rectangle import tagged_rectangle
-from dem.verification import record
+from common.verification_record import record
 
 GRAVITY = 9.81
 

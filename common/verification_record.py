@@ -1,4 +1,5 @@
-"""The record every verification case returns (dem.verification, dem.verification_chung_ooi)."""
+"""The record every verification case returns (dem.verification, coupling.verification,
+tfm.verification; shown by studies.verify)."""
 
 
 def record(name, measured, expected, unit="", note="", tolerance=None):
