@@ -19,6 +19,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from common.profile import TaperedProfile, taper_height
 from dem.checkpoint import save_checkpoint
 
 
@@ -98,7 +99,7 @@ def slot_vbase_outline(width=0.152, inlet_width=0.009, included_angle_deg=60.0, 
     segment, the outlet). Returns (points, segments, V height).
     A stand-in for meshes.boundary_facets when dem runs alone (verification); x centred on 0."""
     half, ih = width / 2, inlet_width / 2
-    hv = _geometry(width, inlet_width, included_angle_deg, height).v_height()
+    hv = _profile(width, inlet_width, included_angle_deg, height).taper_height
     pts = np.array([[-half, height], [-half, hv], [-ih, 0.0], [ih, 0.0], [half, hv], [half, height]])
     segs = np.array([[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [5, 0]])
     return pts, segs, hv
@@ -134,7 +135,7 @@ def settle_slot_bed(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0,
     # insertion: above z = 0.01 inside the outline, 22 % solids on average (RSA near walls jams early)
     vol = n * 4 / 3 * math.pi * r ** 3 / 0.22
     area_needed = vol / depth
-    geo = _geometry(width, inlet_width, included_angle_deg, 2.0)
+    geo = _profile(width, inlet_width, included_angle_deg, 2.0)
     z_top = _height_for_area(area_needed, geo, z0=0.01)
 
     def inside(p):
@@ -149,21 +150,21 @@ def settle_slot_bed(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0,
     z_lo, z_hi = bottom_skip, h - top_layer * diameter
 
     def area(z):
-        return depth * geo.width_at(z)
+        return depth * 2.0 * geo.half_width_at(z)
     phi = packing_fraction(sim.x, sim.radius, z_lo, z_hi, area)
     return SettleResult(steps, sim.time, wall, ke, ok, h, phi, (z_lo, z_hi), sim.n)
 
 
-def _geometry(width, inlet_width, included_angle_deg, height):
-    """The V-base column as the meshes layer describes it (one definition of its widths)."""
-    from meshes.geometry import SlotGeometry
-    return SlotGeometry(width=width, height=height, depth=1.0, inlet_width=inlet_width, base="v",
-                        base_angle=included_angle_deg)
+def _profile(width, inlet_width, included_angle_deg, height):
+    """The V-base column's right half outline: common.profile, the one definition of its widths that
+    meshes.SlotGeometry uses too."""
+    return TaperedProfile(width / 2, inlet_width / 2, taper_height(width / 2, inlet_width / 2, included_angle_deg),
+                          height, 0.0)
 
 
 def _height_for_area(area, geo, z0):
     """Top z such that the column's section area between z0 and it equals area."""
     zz = np.linspace(z0, geo.height, 20001)
-    w = geo.width_at(zz)
+    w = 2.0 * geo.half_width_at(zz)
     cum = np.concatenate([[0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(zz))])
     return float(np.interp(area, cum, zz))

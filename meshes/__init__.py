@@ -13,8 +13,9 @@ Two families, each in the kinds it supports:
 Modules: ``geometry`` (validated inputs), ``tags`` (region ids), ``build``
 (``build_mesh``, ``estimate_cells``), ``quality`` (``quality_report``,
 ``revolved_volume``), ``export`` (``write_mesh``, ``plot_mesh``),
-``boundary`` (``boundary_facets`` for DEM walls).  Internals: ``profile``
-(the shared outline), ``layout`` / ``slot`` / ``conical`` (mesh recipes),
+``boundary`` (``boundary_facets`` for DEM walls), ``rectangle`` (``tagged_rectangle``, a small
+dolfinx rectangle for verification).  The outline both families share is ``common.profile``.
+Internals: ``layout`` / ``slot`` / ``conical`` (mesh recipes),
 ``occ_model`` (gmsh), ``sizing`` (the inlet refinement law), ``simplex`` and
 ``arrays`` (numpy helpers).
 """

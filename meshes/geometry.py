@@ -14,7 +14,7 @@ import math
 import numbers
 from dataclasses import dataclass
 
-from meshes.profile import TaperedProfile
+from common.profile import TaperedProfile, taper_height
 
 KINDS = ("2d", "3d", "axisymmetric")
 SLOT_BASES = ("flat", "v")
@@ -52,11 +52,6 @@ def _is_number(value) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
-def _taper_height(half_width: float, inlet_half_width: float, included_angle: float) -> float:
-    """Height of a V or cone of the given included angle from r_i out to R."""
-    return (half_width - inlet_half_width) / math.tan(math.radians(included_angle) / 2.0)
-
-
 @dataclass(frozen=True)
 class SlotGeometry:
     """Pseudo-2D rectangular column (x-z section, thickness ``depth`` in y), flat or V base."""
@@ -85,7 +80,7 @@ class SlotGeometry:
         """Height of the V base, (W - w_i)/2 / tan(angle/2); 0 for a flat base."""
         if self.base == "flat":
             return 0.0
-        return _taper_height(self.width / 2, self.inlet_width / 2, self.base_angle)
+        return taper_height(self.width / 2, self.inlet_width / 2, self.base_angle)
 
     def profile(self) -> TaperedProfile:
         """The right half of the x-z outline."""
@@ -126,7 +121,7 @@ class ConicalGeometry:
 
     def cone_height(self) -> float:
         """Height of the cone, (D_c - D_i)/2 / tan(angle/2)."""
-        return _taper_height(self.column_diameter / 2, self.inlet_diameter / 2, self.cone_angle)
+        return taper_height(self.column_diameter / 2, self.inlet_diameter / 2, self.cone_angle)
 
     def profile(self) -> TaperedProfile:
         """The r-z half-plane outline (axis at r = 0)."""

@@ -14,14 +14,21 @@ plane) have the same right-hand outline:
         0,-L  +-----+ r_i,-L              inlet boundary when L > 0
 
 The slot mirrors it about x = 0; the cone keeps the axis r = 0 as a
-boundary.  Everything here is plain geometry on (horizontal, z) pairs.
+boundary.  Everything here is plain geometry on (horizontal, z) pairs, shared by meshes
+(SlotGeometry, ConicalGeometry) and dem (the V-base column of dem.settle.settle_slot_bed).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+
+
+def taper_height(half_width: float, inlet_half_width: float, included_angle: float) -> float:
+    """Height of a V or cone of the given included angle from r_i out to R."""
+    return (half_width - inlet_half_width) / math.tan(math.radians(included_angle) / 2.0)
 
 
 @dataclass(frozen=True)
