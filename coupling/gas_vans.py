@@ -41,7 +41,7 @@ from dolfinx.fem.petsc import (apply_lifting, assemble_matrix, assemble_vector, 
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from common.fem import fast_assembly
+from coupling.fem import fast_assembly
 from coupling import krylov
 from coupling import interpolate as ip
 from coupling.params import GasParams
@@ -125,7 +125,7 @@ def _solver(comm, A, kind):
 class _Linear:
     """One linear step: bilinear and linear forms compiled once, matrix reassembled each call.
 
-    ``fast``: matrix and right-hand side are reassembled by common.fem.fast_assembly (the same FFCx
+    ``fast``: matrix and right-hand side are reassembled by coupling.fem.fast_assembly (the same FFCx
     kernels called from numba into CSR and vector arrays, equal to dolfinx's to round-off) where
     the forms allow it (serial runs); otherwise, and always for the direct reference solver, by
     dolfinx, into PETSc's blocked format (BAIJ, 2x2 blocks of the vector P2 space) for the
@@ -215,7 +215,7 @@ class _ComponentwiseMass:
     matrix M times the 2x2 identity, so one scalar matrix (P2: 36 entries per cell instead of 144)
     and a CG solve per component give the same u as the vector system. ``a`` is the scalar
     bilinear form of M on V.sub(0)'s collapsed space, ``L`` the vector form of -c_p grad phi on V
-    (common.fem.fast_assembly assembles both); the right-hand side is M u* + L, M u* a product with
+    (coupling.fem.fast_assembly assembles both); the right-hand side is M u* + L, M u* a product with
     the assembled matrix (the form int A u*.v dx at the same quadrature, without a second kernel
     over u*, eps and beta). The two components are solved together by coupling.krylov.CsrPairCg
     (CG with Eisenstat-SSOR, both right-hand sides in one pass over the matrix per sweep), from

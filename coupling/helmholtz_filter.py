@@ -9,14 +9,14 @@ kernel has width about L (the Green's function decays as exp(-r/L)), so L of 2-3
 particle over cells as small as one diameter (as Lethe and CFDEM smooth their void
 fraction). The matrix (symmetric positive definite) is assembled and factorised once, by PETSc's
 own sparse Cholesky (a solve costs a quarter of MUMPS's at the ~1,300 dofs of a 4 d_p mesh);
-each call assembles one vector (common.fem.fast_assembly in serial runs).
+each call assembles one vector (coupling.fem.fast_assembly in serial runs).
 """
 import ufl
 from dolfinx import fem
 from dolfinx.fem.petsc import assemble_matrix, assemble_vector, create_vector
 from petsc4py import PETSc
 
-from common.fem import fast_assembly
+from coupling.fem import fast_assembly
 
 
 class HelmholtzFilter:

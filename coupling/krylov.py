@@ -1,7 +1,7 @@
 """GMRES with symmetric Gauss-Seidel (Eisenstat's trick) for 2x2-block sparse matrices, in numba.
 
 The gas predictor of coupling.gas_vans (P2 vector velocity, two components per node) is solved
-here in serial runs instead of by PETSc: its matrix is stored by common.fem.fast_assembly in block
+here in serial runs instead of by PETSc: its matrix is stored by coupling.fem.fast_assembly in block
 compressed rows (BSR) of 2x2 blocks, one block per pair of nodes, which halves the column indices
 a sweep reads; on zhao2008-slot (10,090 unknowns, 56,837 blocks) a product with it takes a third
 of the time of PETSc's AIJ product (0.11 against 0.35 ms, one core of a loaded machine).

@@ -1,6 +1,6 @@
 """Two-way drag exchange between the particles and the gas cells.
 
-Per particle i in cell c (seed 000 Eq. 1; common.closures.drag's convention F = beta V_p (u_g - u_s)/alpha_s):
+Per particle i in cell c (seed 000 Eq. 1; coupling.closures.drag's convention F = beta V_p (u_g - u_s)/alpha_s):
 
     K_i = beta(eps_i, |u_c - v_i|, d_i, rho_g, mu_g) V_i / (1 - eps_i)     [model A]
     K_i = the same / eps_i                                                 [model B: drag/eps]
@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from common.closures.drag import jit_law, law_for
+from coupling.closures.drag import jit_law, law_for
 
 EPS_MAX_DRAG = 1.0 - 1e-6
 """Void fraction cap inside K: beta/(1 - eps) is finite as eps -> 1 but 0/0 at eps = 1; at 1 - 1e-6

@@ -54,7 +54,7 @@ class GasParams:
     cfl_target between dt_min and dt_max when adaptive; degree 2 (P2-P1 Taylor-Hood) or 1 (P1-P1,
     stabilised by the splitting); supg: residual-based streamline upwinding of the predictor;
     linear_solver "iterative" (GMRES for the predictor, CG for the correction, sparse Cholesky for
-    the pressure; in serial runs matrices assembled by common.fem.fast_assembly and the velocity
+    the pressure; in serial runs matrices assembled by coupling.fem.fast_assembly and the velocity
     systems solved by coupling.krylov, Eisenstat-SSOR preconditioned) or "direct" (MUMPS
     LU for predictor and correction, the same Cholesky for the pressure, dolfinx's assembly;
     slower, kept as the reference).
@@ -130,7 +130,7 @@ class InterphaseFlags:
 
 @dataclass(frozen=True)
 class CouplingParams:
-    """The CFD-DEM loop (coupling.cfd_dem_loop): drag effect name (common.closures.drag.DRAG_LAWS),
+    """The CFD-DEM loop (coupling.cfd_dem_loop): drag effect name (coupling.closures.drag.DRAG_LAWS),
     DEM sub-steps per gas step (the DEM step is gas dt / substeps), gas, void fraction, forces;
     cfl_max: the largest gas CFL (coupling.cfl_bound: each gas step spans the most sub-steps, at
     most ``substeps``, that keep it; None: every gas step spans ``substeps``, unbounded)."""
@@ -142,7 +142,7 @@ class CouplingParams:
     cfl_max: float | None = None
 
     def __post_init__(self):
-        from common.closures.drag import DRAG_LAWS
+        from coupling.closures.drag import DRAG_LAWS
         _one_of(self, "drag", tuple(DRAG_LAWS))
         if not (isinstance(self.substeps, int) and self.substeps >= 1):
             _fail(self, "substeps", "must be an integer >= 1", self.substeps)

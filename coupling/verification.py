@@ -2,7 +2,7 @@
 
 Each case takes keyword overrides (diameter m, density kg/m3, drag effect name, gas model "A"/"B",
 ...) and returns records {name, measured, expected, rel_error, unit, note, tolerance}
-(common.verification_record). ``CASES`` maps case names to functions, ``SLOW`` names those that take
+(meshes.verification_record). ``CASES`` maps case names to functions, ``SLOW`` names those that take
 a minute or more; ``spoutbed verify`` runs them as ``coupling.NAME`` (studies/verify.py) and
 tests/coupling/test_coupling_verification.py calls the same functions.
 
@@ -18,12 +18,12 @@ import ufl
 from dolfinx import fem
 
 from coupling.cfd_dem_loop import CfdDem
-from common.closures.drag import ergun_pressure_gradient, jit_law, law_for
+from coupling.closures.drag import ergun_pressure_gradient, jit_law, law_for
 from coupling.momentum_exchange import EPS_MAX_DRAG
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 from coupling.prescribed_particles import ExplicitParticles
 from meshes.rectangle import tagged_rectangle
-from common.verification_record import record
+from meshes.verification_record import record
 
 GRAVITY = 9.81
 

@@ -1,5 +1,6 @@
 """dem: numba soft-sphere DEM. Arrays in, arrays out; imports only numpy, numba, meshio
-and the project's floor common/ (atomic writes).
+and the light floors of meshes (meshes.atomic, meshes.profile, meshes.verification_record; no gmsh,
+no dolfinx: tests/test_layers.py).
 
 Public API (one idea per module):
   dem.params            Material, LinearSpringDashpot, GranularHooke, HertzMindlin, CoulombFriction,

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from dem.state import ParticleState
-from common.atomic import atomic_path
+from meshes.atomic import atomic_path
 
 # present when external (gas) forces were set; "list" ("half") in checkpoints of the half list
 # (older checkpoints hold the full list, converted on restart)

@@ -19,7 +19,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from common.profile import TaperedProfile, taper_height
+from meshes.profile import TaperedProfile, taper_height
 from dem.checkpoint import save_checkpoint
 
 
@@ -156,7 +156,7 @@ def settle_slot_bed(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0,
 
 
 def _profile(width, inlet_width, included_angle_deg, height):
-    """The V-base column's right half outline: common.profile, the one definition of its widths that
+    """The V-base column's right half outline: meshes.profile, the one definition of its widths that
     meshes.SlotGeometry uses too."""
     return TaperedProfile(width / 2, inlet_width / 2, taper_height(width / 2, inlet_width / 2, included_angle_deg),
                           height, 0.0)

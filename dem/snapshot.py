@@ -6,7 +6,7 @@ from pathlib import Path
 import meshio
 import numpy as np
 
-from common.atomic import atomic_path
+from meshes.atomic import atomic_path
 
 
 def write_particles_vtk(path, x, radius, v, w=None, ids=None) -> Path:

@@ -16,7 +16,7 @@ from dem.contact_hertz import hertz_contact_time
 from dem.engine import Simulation
 from dem import verification_chung_ooi as chung_ooi
 from dem.params import (CoulombFriction, DEMConfig, HertzMindlin, LinearSpringDashpot, Walls)
-from common.verification_record import record
+from meshes.verification_record import record
 from dem.walls import plane
 
 

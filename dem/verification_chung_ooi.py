@@ -25,7 +25,7 @@ import numpy as np
 
 from dem.engine import Simulation
 from dem.params import CoulombFriction, DEMConfig, GranularHooke, HertzMindlin, LinearSpringDashpot, Walls
-from common.verification_record import record
+from meshes.verification_record import record
 from dem.walls import plane
 
 MATERIALS = {  # E (Pa), nu, rho (kg/m3): Chung & Ooi (2011) Tables 1-4

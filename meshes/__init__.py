@@ -14,18 +14,32 @@ Modules: ``geometry`` (validated inputs), ``tags`` (region ids), ``build``
 (``build_mesh``, ``estimate_cells``), ``quality`` (``quality_report``,
 ``revolved_volume``), ``export`` (``write_mesh``, ``plot_mesh``),
 ``boundary`` (``boundary_facets`` for DEM walls), ``rectangle`` (``tagged_rectangle``, a small
-dolfinx rectangle for verification).  The outline both families share is ``common.profile``.
+dolfinx rectangle for verification).  The outline both families share is ``profile``;
+``atomic`` (atomic file writes) and ``verification_record`` are floors dem stands on too.
 Internals: ``layout`` / ``slot`` / ``conical`` (mesh recipes),
 ``occ_model`` (gmsh), ``sizing`` (the inlet refinement law), ``simplex`` and
 ``arrays`` (numpy helpers).
 """
 
-from meshes import tags
-from meshes.boundary import boundary_facets
-from meshes.build import MeshBundle, build_mesh, estimate_cells
-from meshes.export import plot_mesh, write_mesh
-from meshes.geometry import ConicalGeometry, MeshSpec, SlotGeometry
-from meshes.quality import quality_report, revolved_volume
+from importlib import import_module
+
+_EXPORTS = {"tags": None, "boundary_facets": "boundary", "MeshBundle": "build", "build_mesh": "build",
+            "estimate_cells": "build", "plot_mesh": "export", "write_mesh": "export",
+            "ConicalGeometry": "geometry", "MeshSpec": "geometry", "SlotGeometry": "geometry",
+            "quality_report": "quality", "revolved_volume": "quality"}
+"""Public names and the module holding each, imported on first use (PEP 562): the light floors of
+this package (``atomic``, ``profile``, ``verification_record``: standard library and numpy only) are
+what dem imports, and importing them must not load gmsh or dolfinx."""
+
+
+def __getattr__(name):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'meshes' has no attribute {name!r}")
+    module = _EXPORTS[name]
+    value = import_module("meshes.tags") if module is None else getattr(import_module(f"meshes.{module}"), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = [
     "ConicalGeometry",

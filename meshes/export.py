@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from meshes import tags
-from common.atomic import atomic_path
+from meshes.atomic import atomic_path
 from meshes.arrays import (
     compact,
     facet_normals,

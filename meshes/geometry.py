@@ -14,7 +14,7 @@ import math
 import numbers
 from dataclasses import dataclass
 
-from common.profile import TaperedProfile, taper_height
+from meshes.profile import TaperedProfile, taper_height
 
 KINDS = ("2d", "3d", "axisymmetric")
 SLOT_BASES = ("flat", "v")

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from common.profile import TaperedProfile
+from meshes.profile import TaperedProfile
 
 
 def extrusion_layers(depth: float, cell_size: float) -> int:

@@ -1,7 +1,7 @@
-"""Atomic writes of text and JSON (the mechanism is common.atomic.atomic_path, shared by all layers)."""
+"""Atomic writes of text and JSON (the mechanism is meshes.atomic.atomic_path, shared by all layers)."""
 import json
 
-from common.atomic import atomic_path
+from meshes.atomic import atomic_path
 
 __all__ = ["atomic_path", "write_text", "write_json"]
 

@@ -63,27 +63,6 @@ def _snapshot_functions(solver, outlet_pressure):
     return out
 
 
-class _GasCourant:
-    """The largest gas Courant number of the accepted state over this rank's cells,
-    max |u_g| dt / h with h UFL's CellDiameter (the implicit step is stable beyond 1; run.json
-    reports the run's largest, the measure of its time resolution in the jet)."""
-
-    def __init__(self, solver):
-        import ufl
-        from dolfinx import fem
-        u_g = ufl.split(solver.w_n)[0]
-        space = fem.FunctionSpace(solver.mesh, ("DG", 0))
-        self.rate = fem.Function(space)
-        self.expr = fem.Expression(ufl.sqrt(ufl.inner(u_g, u_g)) / ufl.CellDiameter(solver.mesh),
-                                   space.element.interpolation_points())
-        self.comm = solver.mesh.comm
-
-    def __call__(self, dt):
-        from mpi4py import MPI
-        self.rate.interpolate(self.expr)
-        return self.comm.allreduce(float(np.max(self.rate.x.array, initial=0.0)) * dt, op=MPI.MAX)
-
-
 class TFMRun:
     """The TFM's adapter to the run driver (studies.driver.adapter.Adapter)."""
     model, label = "tfm", "TFM"
@@ -142,7 +121,6 @@ class TFMRun:
             return bed_height(alpha, z_grid, params.initial_alpha_s, spacing)
 
         self.recorder = TFMRecorder(solver, extra_series={"dense_bed_height": dense_bed_height})
-        self.gas_cfl = _GasCourant(solver)
         self.max_cfl = 0.0
         run = {}
         if restart is None:
@@ -176,7 +154,7 @@ class TFMRun:
         return self.report.dt
 
     def sample(self):
-        self.max_cfl = max(self.max_cfl, self.gas_cfl(self.report.dt))
+        self.max_cfl = max(self.max_cfl, self.solver.gas_courant_rate() * self.report.dt)
         return self.recorder.sample(self.report)
 
     def accumulate(self, dt):

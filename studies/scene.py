@@ -104,7 +104,8 @@ class Numerics:
     dt_gas: float = key(1e-4, unit="s", doc="gas (and TFM) time step, the upper bound when adaptive",
                         rule=r.positive())
     dt_dem: float = key(5e-5, unit="s", doc="DEM time step", rule=r.positive())
-    cfl: float = key(1.0, doc="largest gas CFL number max |u_g| dt / h (h the longest edge of a cell). CFD-DEM: "
+    cfl: float = key(1.0, doc="CFD-DEM: largest gas CFL number max |u_g| dt / h (h the longest edge of a cell; the TFM's bound is "
+                     "numerics.tfm_cfl): "
                      "each gas step spans the most whole DEM steps, at most dt_gas / dt_dem, that keep it; a step "
                      "above it is taken again with fewer, and where even one DEM step exceeds it the run stops "
                      "(exit 1, one line; the state before that step is checkpointed, --resume may raise it). "
@@ -136,6 +137,12 @@ class Numerics:
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())
+    tfm_cfl: float = key(10.0, doc="TFM: largest gas CFL number max |u_g| dt / h a step may start with (h "
+                         "the cell diameter, u_g of the last step): dt is cut below numerics.tfm_dt where the jet "
+                         "needs it, and the run stops (exit 1, one line) if that would be below the failed-step "
+                         "floor. The implicit step is stable beyond 1; the bound keeps the jet's time "
+                         "resolution (the zhao2008-slot reference reaches 6.9 at dt 5e-4 s; at dt 1e-2 s, CFL "
+                         "above 100, it gave five times the pressure drop)", rule=r.positive())
     tfm_initial_fraction: float = key(0.65, doc="TFM: solids fraction patched below bed_height at t = 0",
                                       rule=r.open_interval(0.0, 0.74))
 

@@ -4,7 +4,7 @@ Only the scene's TFM effects (studies.effects.for_model) are built, each into it
 with the parameters the scene gave (defaults of studies/effect_catalog.py filled in):
 
   group (effect_catalog)   scene effect                        tfm.params
-  drag                     drag-gidaspow, -ergun, ...          Closures.drag (common.closures.drag.DRAG_LAWS)
+  drag                     drag-gidaspow, -ergun, ...          Closures.drag (coupling.closures.drag.DRAG_LAWS)
   granular-temperature     granular-temperature-pde            GranularTemperaturePDE (tfm.granular_energy_step)
                            granular-temperature-algebraic      GranularTemperatureAlgebraic
   radial-distribution      radial-distribution-lun             Closures.radial_distribution
@@ -23,7 +23,8 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
   particles.diameter, density, restitution, packing_limit -> Particles(d, rho_s, e_ss, alpha_max)
   gas.density, viscosity                                  -> Gas(rho_g, mu_g)
   operating.inlet_velocity, ramp_time                     -> Inlet(velocity, ramp_time): u_in(t) ramped linearly
-  numerics.tfm_dt (or dt_gas), end_time                   -> TimeStepping(dt, t_end, dt_min = DT_MIN_FRACTION dt)
+  numerics.tfm_dt (or dt_gas), end_time, tfm_cfl          -> TimeStepping(dt, t_end, dt_min = DT_MIN_FRACTION dt,
+                                                             cfl_max)
   numerics.tfm_initial_fraction, static bed height H0     -> initial_alpha_s, bed_height (patched bed, seed 001)
   numerics.tfm_element                                    -> element ('P1-P1' or 'P2-P1')
   numerics.tfm_gas_advection, tfm_solids_advection       -> gas_advection, solids_advection ('supg' or
@@ -40,13 +41,13 @@ particles.count at particles.static_fraction (studies.derived, as `spoutbed chec
 
 What the engine cannot do is refused here, before any meshing, as studies.errors.NotAvailable
 (exit 3) naming the scene key: geometries other than the planar pseudo-2D slot (geometry.kind
-'axisymmetric' and '3d'), drag laws without a definition in common.closures.drag. Nothing is ever
+'axisymmetric' and '3d'), drag laws without a definition in coupling.closures.drag. Nothing is ever
 replaced silently. Values the engine rejects (e.g. an initial fraction
 above the packing limit) are SceneErrors naming the scene key.
 """
 from __future__ import annotations
 
-from common.closures.drag import DRAG_LAWS
+from coupling.closures.drag import DRAG_LAWS
 from tfm import params as tp
 
 from .effects import for_model
@@ -65,7 +66,8 @@ _KEYS = {
     "Gas.rho_g": "gas.density", "Gas.mu_g": "gas.viscosity",
     "Inlet.velocity": "operating.inlet_velocity", "Inlet.ramp_time": "operating.ramp_time",
     "TimeStepping.dt": "numerics.tfm_dt", "TimeStepping.t_end": "numerics.end_time",
-    "TimeStepping.dt_min": "numerics.tfm_dt", "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
+    "TimeStepping.dt_min": "numerics.tfm_dt", "TimeStepping.cfl_max": "numerics.tfm_cfl",
+    "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
     "TFMParams.bed_height": "particles.bed_height", "TFMParams.element": "numerics.tfm_element",
     "TFMParams.gas_advection": "numerics.tfm_gas_advection",
     "TFMParams.solids_advection": "numerics.tfm_solids_advection",
@@ -125,7 +127,7 @@ def closures(scene) -> tp.Closures:
     effects = for_model(scene.effects, "tfm")
     drag = _in_group(effects, "drag")
     if drag.name not in DRAG_LAWS:
-        raise NotAvailable(f"effects.{drag.name}: no definition in common.closures.drag (known: "
+        raise NotAvailable(f"effects.{drag.name}: no definition in coupling.closures.drag (known: "
                            f"{', '.join(DRAG_LAWS)}). Nothing was written")
     viscosity = _in_group(effects, "frictional-viscosity")
     pressure = _in_group(effects, "frictional-pressure")
@@ -187,9 +189,18 @@ def front_back_gap(scene):
     return scene.geometry.depth if scene.walls.front_back else None
 
 
+def _check_transport_ranks(scene):
+    """The limited reconstruction (numerics.tfm_solids_transport = 'muscl') runs in serial only."""
+    from mpi4py import MPI
+    if MPI.COMM_WORLD.size > 1 and scene.numerics.tfm_solids_transport == "muscl":
+        raise SceneError("numerics.tfm_solids_transport", f"'muscl' runs in serial only (its limiter needs every "
+                         f"cell around a vertex); set it to 'upwind' to run on {MPI.COMM_WORLD.size} MPI ranks")
+
+
 def tfm_params(scene) -> tp.TFMParams:
     """The scene as tp.TFMParams (module docstring); NotAvailable or SceneError before any meshing."""
     check_geometry(scene)
+    _check_transport_ranks(scene)
     c = closures(scene)
     wall = solids_wall(scene)
     p, g, op, n = scene.particles, scene.gas, scene.operating, scene.numerics
@@ -198,7 +209,8 @@ def tfm_params(scene) -> tp.TFMParams:
     gas = _built(lambda: tp.Gas(rho_g=g.density, mu_g=g.viscosity))
     inlet = _built(lambda: tp.Inlet(velocity=op.inlet_velocity, ramp_time=op.ramp_time))
     dt = tfm_dt(scene)
-    time = _built(lambda: tp.TimeStepping(dt=dt, t_end=n.end_time, dt_min=DT_MIN_FRACTION * dt))
+    time = _built(lambda: tp.TimeStepping(dt=dt, t_end=n.end_time, dt_min=DT_MIN_FRACTION * dt,
+                                          cfl_max=n.tfm_cfl))
     return _built(lambda: tp.TFMParams(particles=particles, gas=gas, closures=c, solids_wall=wall, inlet=inlet,
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        gas_advection=n.tfm_gas_advection,

@@ -1,29 +1,36 @@
-"""The layers hold: each package imports only the packages below it (README, Layout).
+"""The layers hold: each package imports only the layers below it (README, Layout).
 
 Every import of every module counts, also those inside functions and the relative ones. From the
-bottom: ``common`` (closures shared by both models, FEM helpers, atomic writes) imports nothing of the
-project; ``meshes`` and ``dem`` stand on ``common``; ``coupling`` (CFD-DEM) on those; ``tfm`` on
-``common`` and ``meshes`` alone (not on the CFD-DEM's ``coupling`` or ``dem``); ``studies`` on all.
+bottom: ``meshes`` (gmsh builders; its floors ``meshes.atomic``, ``meshes.profile`` and
+``meshes.verification_record`` use the standard library and numpy only), ``dem`` (numba, no
+dolfinx: of meshes only those floors), ``coupling`` (CFD-DEM, whose floors ``coupling.closures``
+and ``coupling.fem`` hold what both models share: drag laws and their math, FEM helpers), ``tfm``
+(of coupling only those floors, nothing of dem), ``studies`` on all.
 """
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PROJECT = {"common", "meshes", "dem", "coupling", "tfm", "studies", "scenes"}
+PROJECT = {"meshes", "dem", "coupling", "tfm", "studies", "scenes"}
+MESH_FLOORS = ("meshes.atomic", "meshes.profile", "meshes.verification_record")
+MODEL_FLOORS = ("coupling.closures", "coupling.fem")
 ALLOWED = {
-    "common": {"common"},
-    "meshes": {"common", "meshes"},
-    "dem": {"common", "dem"},
-    "coupling": {"common", "meshes", "dem", "coupling"},
-    "tfm": {"common", "meshes", "tfm"},
-    "studies": PROJECT,
+    "meshes": ("meshes",),
+    "dem": ("dem",) + MESH_FLOORS,
+    "coupling": ("meshes", "dem", "coupling"),
+    "tfm": ("meshes", "tfm") + MODEL_FLOORS,
+    "studies": tuple(PROJECT),
 }
+"""Per package, the project modules (or packages) it may import: a name is allowed when it equals
+one of these or lies inside one."""
 
 
-def imported_packages(path: Path, package: str) -> dict:
-    """{top-level project package: first line importing it} of one module."""
+def imported_modules(path: Path) -> dict:
+    """{project module imported: first line importing it} of one module."""
     tree = ast.parse(path.read_text(), str(path))
     parts = path.relative_to(ROOT).with_suffix("").parts
     found = {}
@@ -36,13 +43,18 @@ def imported_packages(path: Path, package: str) -> dict:
                 names = [".".join(base + ((node.module,) if node.module else ()))]
             else:
                 names = [node.module]
+            if names[0] in ("meshes", "coupling"):   # from meshes import profile: the submodules count
+                names = [f"{names[0]}.{alias.name}" for alias in node.names]
         else:
             continue
         for name in names:
-            top = name.split(".")[0]
-            if top in PROJECT:
-                found.setdefault(top, node.lineno)
+            if name.split(".")[0] in PROJECT:
+                found.setdefault(name, node.lineno)
     return found
+
+
+def _allowed(name, package):
+    return any(name == a or name.startswith(a + ".") for a in ALLOWED[package])
 
 
 def modules(package):
@@ -52,20 +64,30 @@ def modules(package):
 @pytest.mark.parametrize("package", sorted(ALLOWED))
 def test_package_imports_only_the_layers_below(package):
     assert modules(package), f"no modules in {package}/"
-    broken = [f"{path.relative_to(ROOT)}:{line} imports {top}"
+    broken = [f"{path.relative_to(ROOT)}:{line} imports {name}"
               for path in modules(package)
-              for top, line in imported_packages(path, package).items() if top not in ALLOWED[package]]
+              for name, line in imported_modules(path).items() if not _allowed(name, package)]
     assert not broken, f"{package} may import only {sorted(ALLOWED[package])}:\n" + "\n".join(broken)
 
 
 def test_the_check_sees_an_import_above_its_layer(tmp_path, monkeypatch):
-    """The rule's own check: a tfm module importing coupling and a dem module importing meshes
-    inside a function are both caught."""
-    for package, text in (("tfm", "from coupling.gas_vans import GasSolver\n"),
-                          ("dem", "def f():\n    from meshes.geometry import SlotGeometry\n")):
+    """The rule's own check: a tfm module importing the CFD-DEM gas solver and a dem module importing
+    the gmsh builders inside a function are both caught; the floors pass."""
+    for package, text in (("tfm", "from coupling.gas_vans import GasSolver\nfrom coupling.closures.drag import law_for\n"),
+                          ("dem", "from meshes.atomic import atomic_path\ndef f():\n    from meshes.geometry import SlotGeometry\n")):
         (tmp_path / package).mkdir()
         (tmp_path / package / "m.py").write_text(text)
     monkeypatch.setattr(__import__(__name__), "ROOT", tmp_path)
-    for package, above in (("tfm", "coupling"), ("dem", "meshes")):
-        with pytest.raises(AssertionError, match=f"imports {above}"):
+    for package, above in (("tfm", "coupling.gas_vans"), ("dem", "meshes.geometry")):
+        with pytest.raises(AssertionError, match=f"imports {above}") as caught:
             test_package_imports_only_the_layers_below(package)
+        assert "imports coupling.closures" not in str(caught.value) and "imports meshes.atomic" not in str(caught.value)
+
+
+def test_dem_loads_neither_dolfinx_nor_gmsh():
+    """Importing every dem module (in a fresh interpreter) leaves dolfinx and gmsh unloaded."""
+    names = [".".join(p.relative_to(ROOT).with_suffix("").parts) for p in modules("dem") if p.name != "__init__.py"]
+    code = "import sys\n" + "".join(f"import {n}\n" for n in names) + "print('dolfinx' in sys.modules, 'gmsh' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.split()[-2:] == ["False", "False"], out.stdout

@@ -42,8 +42,8 @@ packing limit the solids pressure has the soft bound of tfm.closures.frictional_
 """
 import ufl
 
-from common.closures.drag import law_for
-from common.closures.math_ops import UFL_OPS
+from coupling.closures.drag import law_for
+from coupling.closures.math_ops import UFL_OPS
 from tfm.closures.frictional_stress import (frictional_pressure_johnson_jackson, frictional_pressure_ktgf,
                                             frictional_viscosity_schaeffer, frictional_viscosity_srivastava_sundaresan,
                                             packing_pressure)
@@ -88,7 +88,7 @@ def momentum_fraction(alpha_s):
 
 
 def exchange_coefficient(closures, c, alpha_s, u_g, u_s):
-    """beta(alpha_g, |u_g - u_s|) of the chosen drag law (coupling.drag, seed 001 Eqs. 22-28)."""
+    """beta(alpha_g, |u_g - u_s|) of the chosen drag law (coupling.closures.drag, seed 001 Eqs. 22-28)."""
     slip = ufl.sqrt(ufl.inner(u_g - u_s, u_g - u_s) + SLIP_FLOOR ** 2)
     alpha_g = 1.0 - momentum_fraction(alpha_s)
     return law_for(closures.drag)(UFL_OPS, alpha_g, slip, c.d, c.rho_g, c.mu_g)

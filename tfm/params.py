@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Optional, Union
 
-from common.closures.drag import DRAG_LAWS
+from coupling.closures.drag import DRAG_LAWS
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
@@ -262,13 +262,18 @@ class Inlet:
 
 @dataclass(frozen=True)
 class TimeStepping:
-    """dt (s) and end time t_end (s); a failed step is cut down to at least dt_min (s)."""
+    """dt (s) and end time t_end (s); a failed step is cut down to at least dt_min (s). cfl_max: the
+    largest gas Courant number max |u_g| dt / h a step may start with (tfm.solver.TFMSolver.step), or
+    None (no bound)."""
     dt: float = 1e-4
     t_end: float = 2.0
     dt_min: float = 1e-7
+    cfl_max: Optional[float] = None
 
     def __post_init__(self):
         _positive(self, "dt", "t_end", "dt_min")
+        if self.cfl_max is not None:
+            _positive(self, "cfl_max")
         if self.dt_min > self.dt:
             _fail(self, "dt_min", f"must not exceed dt ({self.dt})", self.dt_min)
 

@@ -40,7 +40,7 @@ from dolfinx import fem
 from mpi4py import MPI
 
 from meshes import tags
-from common.atomic import atomic_path
+from meshes.atomic import atomic_path
 from tfm.grid_sampling import sample_on_grid  # noqa: F401 (re-exported)
 from tfm.solids_continuity import outflow_rate_form
 from tfm.solver import TFMSolver

@@ -8,7 +8,7 @@ Sources: Syamlal, Rogers & O'Brien, MFIX theory guide (1993); Passalacqua & Fox,
 Unknowns per step n -> n+1: alpha_s (DG0), u_g and u_s (P2, or P1 stabilised), p (P1, shared), Theta
 (DG0, or algebraic).
 
-1. Closures from the old state (tfm.closures, coupling.drag with UFL_OPS): g0, p_s, mu_s, lambda_s,
+1. Closures from the old state (tfm.closures, coupling.closures.drag with UFL_OPS): g0, p_s, mu_s, lambda_s,
    p_fr, mu_fr, k_Theta, beta(alpha_g, |u_g - u_s|) - all lagged (Picard) within the step.
 2. Granular temperature: one linear solve of tfm.granular_energy_step (implicit sinks, so
    Theta >= 0), or the algebraic closed form (tfm.closures.algebraic_temperature).

@@ -12,7 +12,7 @@ backtracking line search), with the algebraic granular temperature of the new st
 transported granular temperature (GranularTemperaturePDE) the step uses the Theta of the previous
 step, and each accepted step is followed by one linear DG0 step of the granular energy balance
 (tfm.granular_energy_step) from the new state. Each Newton
-correction solves the assembled Jacobian (coupling.fast_assembly in serial runs, with only the
+correction solves the assembled Jacobian (coupling.fem.fast_assembly in serial runs, with only the
 SOLIDS_FLUX_BLOCKS of the interior-facet terms in its pattern) by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
 true residual: an inexact Newton step) preconditioned by an LU factorisation (MUMPS, pivoting, its
 own fill-reducing ordering) of the Jacobian of an earlier iterate, often of an earlier step. The
@@ -65,7 +65,7 @@ from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, c
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from common.fem.fast_assembly import FastMatrix, supported as fast_assembly_supported
+from coupling.fem.fast_assembly import FastMatrix, supported as fast_assembly_supported
 from meshes import tags
 from tfm.block_convergence import BlockConvergence
 from tfm.closures.algebraic_temperature import algebraic_granular_temperature
@@ -181,7 +181,7 @@ GAS_VELOCITY, SOLIDS_VELOCITY, PRESSURE, SOLIDS_FRACTION = range(4)
 SOLIDS_FLUX_BLOCKS = ((SOLIDS_FRACTION, SOLIDS_FRACTION), (SOLIDS_FRACTION, SOLIDS_VELOCITY))
 """(test, trial) sub-spaces coupled by the only interior-facet integral of the Jacobian, the upwind
 flux of the solids continuity (tfm.solids_continuity.upwind_flux_form: tested by alpha_s, a function
-of alpha_s and u_s). The fast Jacobian (coupling.fast_assembly) inserts only these blocks of the facet
+of alpha_s and u_s). The fast Jacobian (coupling.fem.fast_assembly) inserts only these blocks of the facet
 tensors: 317k nonzeros on zhao2008-slot P1-P1 instead of dolfinx's 554k."""
 
 
@@ -200,7 +200,7 @@ class _NewtonProblem:
     J assembles the Jacobian A at every Newton iterate; the preconditioner matrix P is a copy of A
     taken only when ``refresh()`` says so (P unchanged: PETSc keeps its factorisation).
 
-    In serial runs A is assembled by coupling.fast_assembly.FastMatrix (``fast``) with only the
+    In serial runs A is assembled by coupling.fem.fast_assembly.FastMatrix (``fast``) with only the
     ``facet_blocks`` of the interior-facet integrals in its pattern (same values as dolfinx's, about
     half the nonzeros, so a cheaper assembly, LU and triangular solves); ``fast`` is None in MPI
     runs, which keep dolfinx's assembler and pattern. F is dolfinx's in both."""
@@ -314,6 +314,10 @@ class TFMSolver:
             self._theta_expr = fem.Expression(self._algebraic_theta(),
                                               self.theta.function_space.element.interpolation_points())
         Q_alpha, self._alpha_dofs = self.W.sub(3).collapse()
+        self._courant = fem.Function(Q_alpha)
+        self._courant_expr = fem.Expression(
+            ufl.sqrt(ufl.inner(ufl.split(self.w_n)[0], ufl.split(self.w_n)[0])) / ufl.CellDiameter(mesh),
+            Q_alpha.element.interpolation_points())
         self.positivity = PositiveFraction(Q_alpha, self._alpha_dofs)
 
     # ---- set-up -----------------------------------------------------------------------------
@@ -627,7 +631,7 @@ class TFMSolver:
 
     def step(self) -> StepReport:
         """Advance one step of (at most) the current dt; cut dt and retry on failure (module docstring)."""
-        dt, cuts = self.dt, 0
+        dt, cuts = self._courant_limited(self.dt), 0
         if self.slopes is not None:   # lagged limited slopes of the step's old alpha_s
             self.slopes.update(self.alpha_values())
         while True:
@@ -648,6 +652,30 @@ class TFMSolver:
                 raise TFMStepError(f"TFM step from t = {self.t:.6g} s failed at dt = {2 * dt:.3g} s "
                                    f"(floor dt_min = {self.params.time.dt_min:.3g} s): {why}. "
                                    f"The state is that of t = {self.t:.6g} s.")
+
+    def gas_courant_rate(self):
+        """max |u_g^n| / h over the cells (1/s), h UFL's CellDiameter: the gas Courant number of a step
+        of dt is dt times it."""
+        self._courant.interpolate(self._courant_expr)
+        return self.mesh.comm.allreduce(float(np.max(self._courant.x.array, initial=0.0)), op=MPI.MAX)
+
+    def _courant_limited(self, dt):
+        """dt, cut so that the step starts at a gas Courant number of at most params.time.cfl_max
+        (from the old state's gas velocity). The implicit step is stable beyond 1; the bound keeps
+        the jet's time resolution (a run at dt 1e-2 s gave five times the pressure drop of one at
+        1e-4 s). A bound needing a step below dt_min stops the run (TFMStepError)."""
+        cfl = self.params.time.cfl_max
+        if cfl is None:
+            return dt
+        rate = self.gas_courant_rate()
+        if rate * dt <= cfl:
+            return dt
+        limited = cfl / rate
+        if limited < self.params.time.dt_min:
+            raise TFMStepError(f"TFM step from t = {self.t:.6g} s: the gas CFL bound {cfl:g} needs dt = "
+                               f"{limited:.3g} s, below the floor dt_min = {self.params.time.dt_min:.3g} s "
+                               f"(|u_g|/h = {rate:.4g} 1/s). The state is that of t = {self.t:.6g} s.")
+        return limited
 
     def _accept(self, dt, iterations, cuts):
         self.positivity.apply(self.w.x.array)   # the Newton tolerance's negatives, conservatively

@@ -19,8 +19,8 @@ from dolfinx.nls.petsc import NewtonSolver
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from common.fem.cellwise import CellwiseFields
-from common.verification_record import record
+from coupling.fem.cellwise import CellwiseFields
+from meshes.verification_record import record
 from tfm.closures import (algebraic_temperature, frictional_stress, granular_energy, granular_viscosity,
                           johnson_jackson_wall, radial_distribution, solids_pressure, strain_rate)
 from tfm.coupled_forms import streamline_upwind

@@ -5,7 +5,7 @@ ends, however it ends, so a lock is never stale; the file holds the pid for the 
 holding a checkpoint or a result is refused without ``--resume``; with it, a checkpoint resumes only
 the run that wrote it (same model, same scene fingerprint: studies.driver.window), and a finished
 run is kept and reported. Temporary files of an atomic write that a killed process left behind
-(``.NAME-XXXX.tmp``, common.atomic) are removed once the lock is held.
+(``.NAME-XXXX.tmp``, meshes.atomic) are removed once the lock is held.
 """
 from __future__ import annotations
 

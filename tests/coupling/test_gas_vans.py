@@ -33,7 +33,7 @@ def test_model_b_rest_state_is_hydrostatic():
 
 def test_iterative_solvers_agree_with_lu():
     """The iterative solvers (coupling.krylov: GMRES predictor, CG correction, both with
-    Eisenstat-SSOR; matrices and vectors assembled by common.fem.fast_assembly) against the direct
+    Eisenstat-SSOR; matrices and vectors assembled by coupling.fem.fast_assembly) against the direct
     reference (MUMPS LU for predictor and correction, dolfinx's assembly; the pressure is a sparse
     Cholesky in both): after 40 steps of a jet with a packed region (beta > 0, eps < 1) the
     velocity and pressure agree to well below the discretisation error (1e-7 relative; measured
@@ -87,8 +87,8 @@ def test_fallback_solvers_agree_with_the_fast_path(monkeypatch):
     """Parallel runs assemble by dolfinx and solve the predictor by PETSc's GMRES with SOR
     (coupling.gas_vans._solver "gmres_sor"): forced here in serial by refusing the fast assembly
     for the vector forms, 20 steps of a jet into a packed region agree with the fast path
-    (common.fem.fast_assembly + coupling.krylov) to 1e-7, as both agree with LU."""
-    from common.fem import fast_assembly
+    (coupling.fem.fast_assembly + coupling.krylov) to 1e-7, as both agree with LU."""
+    from coupling.fem import fast_assembly
     from meshes.rectangle import tagged_rectangle
     supported = fast_assembly.supported
     fields = {}

@@ -5,7 +5,7 @@ import ufl
 from dolfinx import fem
 
 from coupling import interpolate as ip
-from common.closures.drag import jit_law, law_for
+from coupling.closures.drag import jit_law, law_for
 from coupling.momentum_exchange import DragExchange
 from coupling.particle_locate import build_cell_geometry, locate
 from meshes.rectangle import tagged_rectangle
@@ -45,7 +45,7 @@ def test_drag_reaction_summed_to_cells_balances_particle_forces(model):
         gas_loss = fem.assemble_scalar(fem.form(DEPTH * (b * u[k] - bu[k]) * ufl.dx))
         given = F[:, comp].sum()
         assert abs(gas_loss - given) <= 1e-12 * np.abs(F[:, comp]).sum()
-    # convention of common.closures.drag: F = beta V_p (u_g - u_s) / alpha_s (and / eps in model B)
+    # convention of coupling.closures.drag: F = beta V_p (u_g - u_s) / alpha_s (and / eps in model B)
     i = 7
     e = eps_p[i]
     slip = np.array([u_cell[cells[i], 0], 0.0, u_cell[cells[i], 1]]) - v[i]

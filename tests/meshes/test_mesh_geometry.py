@@ -6,7 +6,7 @@ import pytest
 from mesh_cases import he_cone, zhao_slot
 
 from meshes import ConicalGeometry, MeshSpec, SlotGeometry, build_mesh, estimate_cells
-from common.profile import polygon_area
+from meshes.profile import polygon_area
 
 
 def test_v_slot_area_matches_hand_computation():

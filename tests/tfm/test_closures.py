@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from common.fem.cellwise import CellwiseFields
+from coupling.fem.cellwise import CellwiseFields
 from tfm.closures import granular_viscosity, radial_distribution
 from tfm.verification import CLOSURE_CHECKS, ClosureStates, closure_values, closures
 

@@ -1,7 +1,7 @@
 """Physical checks of the coupled TFM step (tfm/solver.py) on small rectangular columns.
 
 - Packed bed below minimum fluidisation: the gas pressure drop against the Ergun (1952) equation
-  (common.closures.drag.ergun_pressure_gradient) summed over the cells of the computed bed, at the computed
+  (coupling.closures.drag.ergun_pressure_gradient) summed over the cells of the computed bed, at the computed
   superficial gas velocity, plus the gas column rho_g g H; solids at rest.
 - Settling column in a closed box: solids volume conserved (discrete identity), bounds every step.
 - Packed start at alpha_max = 0.65 under a narrow jet: runs without NaN, bounded, mass kept.
@@ -11,7 +11,7 @@ import pytest
 import ufl
 from dolfinx import fem
 
-from common.closures.drag import ergun_pressure_gradient
+from coupling.closures.drag import ergun_pressure_gradient
 from meshes import tags
 from rectangles import rectangle_bundle
 from tfm.params import (Closures, FrictionalPressureJohnsonJackson, GranularTemperatureAlgebraic, GranularTemperaturePDE, Inlet, TFMParams, TimeStepping, WallFreeSlip,
@@ -76,7 +76,7 @@ def test_packed_bed_below_minimum_fluidisation_gives_ergun_pressure_drop(element
 def test_drag_supported_bed_carries_its_weight():
     """Bed above minimum fluidisation, started at its equilibrium: alpha_s = 0.45 below 0.05 m, gas
     at the superficial u_in = 1.7837 m/s (1.75 U_mf of the 0.6 bed; 3.243 m/s interstitial), where Ergun's -dp/dz
-    equals alpha_s (rho_s - rho_g) g (solved by hand with common.closures.drag.ergun_pressure_gradient;
+    equals alpha_s (rho_s - rho_g) g (solved by hand with coupling.closures.drag.ergun_pressure_gradient;
     Gidaspow's blend is 99.5 % Ergun there). Reference: the weight of the computed solids per unit
     area, sum alpha_K |K| (rho_s - rho_g) g / width, plus rho_g g H. Compared over t = 0.01-0.04 s
     (every step); measured ratio 0.970-0.989. Not compared later: the uniform fluidised state is

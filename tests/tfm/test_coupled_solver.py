@@ -144,3 +144,27 @@ def test_a_p1_inlet_one_cell_wide_is_refused():
     with pytest.raises(ValueError, match="no gas could enter"):
         TFMSolver(col.mesh, col.facet_tags, params)
     TFMSolver(col.mesh, col.facet_tags, dataclasses.replace(params, element="P2-P1"))  # a midside dof: accepted
+
+
+def test_gas_courant_bound_cuts_the_step_and_stops_below_the_floor(box):
+    """TimeStepping.cfl_max: with u_g = (0, U) at every node, max |u_g|/h is U over the longest vertex
+    distance of a cell (5 mm on this crossed 5 mm grid, computed here from the mesh), so a step of
+    1e-3 s starts cut to cfl h / U; a bound needing less than dt_min stops with TFMStepError."""
+    coords = box.mesh.geometry.x[:, :2]
+    cells = [box.mesh.geometry.dofmap.links(k) for k in range(box.mesh.topology.index_map(2).size_local)]
+    h = max(max(np.linalg.norm(coords[a] - coords[b]) for a in c for b in c) for c in cells)
+    U, cfl = 10.0, 0.5
+    base = settling_params(dt=1e-3, dt_min=1e-4)
+    solver = TFMSolver(box.mesh, box.facet_tags,
+                       dataclasses.replace(base, time=dataclasses.replace(base.time, cfl_max=cfl)))
+    solver.patch_bed()
+    u_dofs = solver.W.sub(0).collapse()[1]
+    solver.w_n.x.array[np.asarray(u_dofs).reshape(-1, 2)[:, 1]] = U
+    assert solver.gas_courant_rate() == pytest.approx(U / h, rel=1e-12)
+    assert solver._courant_limited(1e-3) == pytest.approx(cfl * h / U, rel=1e-12)
+    assert solver._courant_limited(1e-4) == 1e-4          # already below the bound: unchanged
+    tight = TFMSolver(box.mesh, box.facet_tags,
+                      dataclasses.replace(base, time=dataclasses.replace(base.time, cfl_max=1e-3)))
+    tight.w_n.x.array[:] = solver.w_n.x.array
+    with pytest.raises(TFMStepError, match="gas CFL bound"):
+        tight.step()

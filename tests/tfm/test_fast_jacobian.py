@@ -1,4 +1,4 @@
-"""The TFM Jacobian assembled by common.fem.fast_assembly (serial runs, tfm.solver._NewtonProblem)
+"""The TFM Jacobian assembled by coupling.fem.fast_assembly (serial runs, tfm.solver._NewtonProblem)
 against dolfinx's assemble_matrix of the same UFL derivative.
 
 What is checked here, and against what:

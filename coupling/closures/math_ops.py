@@ -2,7 +2,7 @@
 
 A closure such as a drag law is written once as ``law(ops, a, b, ...)`` using only the names below.
 Called with ``UFL_OPS`` and UFL operands it builds a UFL expression (the TFM forms); compiled by
-``common.closures.drag.jit_law`` with ``NUMBA_OPS`` it becomes a scalar numba function (per particle in
+``coupling.closures.drag.jit_law`` with ``NUMBA_OPS`` it becomes a scalar numba function (per particle in
 CFD-DEM); with ``PY_OPS`` it evaluates plain floats (documentation, quick checks).
 
 Names: sqrt, exp, log (natural), log10, atan, pow(a, b) = a**b, lt/le/gt/ge(a, b) conditions,

@@ -1,7 +1,7 @@
 """Drag laws: hand-computed values, UFL and numba from one definition, the Gidaspow switch, Ergun.
 
 Hand computations use the laws in the form the sources print them (C_D, then beta with the slip),
-not the C_D Re form of common/closures/drag.py, so they also check that rearrangement. States:
+not the C_D Re form of coupling/closures/drag.py, so they also check that rearrangement. States:
 A: alpha_g 0.50, slip 1.00 m/s, d 2.03 mm, air (1.225 kg/m3, 1.7894e-5 Pa s): Re = 138.971
 B: alpha_g 0.85, slip 5.00 m/s, d 2.03 mm, air: Re = 694.856
 C: alpha_g 0.95, slip 26.68 m/s, d 1.00 mm, air: Re = 1826.48 (C_D = 0.44 branch)
@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 from numba import njit
 
-from common.closures import drag
-from common.fem.cellwise import CellwiseFields
-from common.closures.math_ops import PY_OPS, UFL_OPS
+from coupling.closures import drag
+from coupling.fem.cellwise import CellwiseFields
+from coupling.closures.math_ops import PY_OPS, UFL_OPS
 
 AIR = (1.225, 1.7894e-5)
 STATES = {

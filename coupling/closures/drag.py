@@ -9,7 +9,7 @@ momentum equations, R_gs = beta (u_g - u_s) (seed 001 Eq. 29), from
     rho_g    gas density (kg/m3)
     mu_g     gas dynamic viscosity (Pa s)
 
-and a math namespace ``ops`` (``common.closures.math_ops``): with ``UFL_OPS`` the same function builds the
+and a math namespace ``ops`` (``coupling.closures.math_ops``): with ``UFL_OPS`` the same function builds the
 UFL expression of the TFM forms, ``jit_law(law)`` compiles it with ``NUMBA_OPS`` into a scalar numba
 function for CFD-DEM (per particle: the drag force on one particle of volume V_p is
 F = beta V_p (u_g - u_s) / alpha_s), and with ``PY_OPS`` it evaluates floats. One formula, one place

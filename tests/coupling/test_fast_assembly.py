@@ -1,4 +1,4 @@
-"""common.fem.fast_assembly against dolfinx's own assembly of the gas forms and of a mixed Jacobian with
+"""coupling.fem.fast_assembly against dolfinx's own assembly of the gas forms and of a mixed Jacobian with
 an interior-facet upwind flux (declared facet blocks), and the numba CFL against the UFL expression
 it replaced."""
 import numpy as np
@@ -10,7 +10,7 @@ from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, s
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from common.fem.fast_assembly import FastMatrix, FastVector, supported, supported_linear
+from coupling.fem.fast_assembly import FastMatrix, FastVector, supported, supported_linear
 from coupling.gas_vans import VansGas
 from coupling.params import GasParams
 from meshes.rectangle import tagged_rectangle
@@ -41,7 +41,7 @@ def test_matrices_and_lifted_vectors_equal_dolfinx(degree, wall, threads, monkey
     # takes the fused tabulate-and-scatter loop); else every block through the fused loop. The
     # predictor's matrix is numbered from the inlet upwards (FastMatrix's order): compared in dof
     # numbering.
-    from common.fem import fast_assembly
+    from coupling.fem import fast_assembly
     monkeypatch.setattr(fast_assembly, "_threaded", lambda entries: threads)
     gas = _gas(degree, wall)
     for system in (gas.predictor, gas.pressure, gas.correction):
@@ -175,7 +175,7 @@ def _entries(A):
 def test_interior_facet_blocks_equal_dolfinx_with_fewer_nonzeros(threads, monkeypatch):
     """Against dolfinx's assemble_matrix of the same Jacobian: equal entry by entry (dolfinx's
     entries outside the declared blocks are zeros), and fewer nonzeros."""
-    from common.fem import fast_assembly
+    from coupling.fem import fast_assembly
     monkeypatch.setattr(fast_assembly, "_threaded", lambda entries: threads)
     J, bcs, U, ALPHA = _upwind_jacobian()
     fast = FastMatrix(J, bcs, facet_blocks=[(ALPHA, ALPHA), (ALPHA, U)])
