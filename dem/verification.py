@@ -3,12 +3,13 @@
 Each function takes keyword overrides (diameter m, density kg/m3, stiffness N/m, restitution,
 youngs_modulus Pa, poisson, speed m/s, mu, steps_per_contact, ...) and returns a list of records
 {name, measured, expected, rel_error, unit, note}. ``CASES`` maps case names to functions; the
-lead wires it into ``spoutbed verify`` (``--set key=value`` becomes a keyword override).
+lead wires it into ``spoutbed verify`` (``--set key=value`` becomes a keyword override). The slow
+packing fraction of the settled zhao2008-slot bed, a reference case's bed rather than the engine's,
+is in studies/verify_dem.py (``dem.packing_fraction`` all the same).
 """
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 
@@ -140,21 +141,6 @@ def rolling_five_sevenths(diameter=2e-3, density=2380.0, stiffness=1000.0, resti
                    tolerance=0.01)]
 
 
-def packing_fraction(n=15950, diameter=2.03e-3, density=2380.0, stiffness=1000.0, restitution=0.9, seed=1):
-    """Settled zhao2008-slot bed (15950 spheres of 2.03 mm, V base): bulk packing fraction; the
-    acceptance band 0.55-0.64 is its middle 0.595 with a tolerance of 0.045/0.595. Slow (minutes)."""
-    from dem.settle import settle_slot_bed
-    t0 = time.perf_counter()
-    res = settle_slot_bed(n=n, diameter=diameter, density=density, stiffness=stiffness, restitution=restitution,
-                          seed=seed)
-    wall = time.perf_counter() - t0
-    return [record("packing_fraction_slot", res.packing_fraction, 0.595, "-",
-                   f"bulk packing between z = {res.z_range[0]:.3g} and {res.z_range[1]:.3g} m, "
-                   f"{res.n} particles, bed height {res.bed_height:.4g} m, settled in {res.steps} steps, "
-                   f"{wall:.0f} s wall; band 0.55-0.64", tolerance=0.045 / 0.595),
-            record("slot_bed_height", res.bed_height, 0.10, "m", "static bed height (seed 001: 0.10 m)")]
-
-
 CASES = {
     "chung_ooi": chung_ooi.benchmark_set,
     "chung_ooi_elastic_normal": chung_ooi.elastic_normal,
@@ -168,6 +154,5 @@ CASES = {
     "hertz_contact_duration": hertz_contact_duration,
     "rolling_five_sevenths": rolling_five_sevenths,
     "energy_conservation": energy_conservation,
-    "packing_fraction": packing_fraction,
 }
-SLOW = {"packing_fraction"}   # run only when named: minutes of settling
+SLOW = set()   # none here: the slow dem.packing_fraction (minutes of settling) is in studies/verify_dem.py

@@ -1,9 +1,11 @@
 """`spoutbed verify`: named verification cases of the engines, each against an analytic result.
 
-Suites: ``dem.*`` (dem/verification.py, the DEM engine), ``coupling.*`` (coupling/verification.py,
-CFD-DEM: terminal velocity, Ergun, fluidised plateau, momentum exchange) and ``tfm.*``
-(tfm/verification.py, two-fluid model: manufactured solution, Haff cooling, closures, solids mass).
-Each module declares ``CASES`` {name: function} and ``SLOW`` (names run only when asked for).
+Suites: ``dem.*`` (dem/verification.py, the DEM engine; studies/verify_dem.py adds the packing
+fraction of the settled zhao2008-slot bed, a reference case's bed), ``coupling.*``
+(coupling/verification.py, CFD-DEM: terminal velocity, Ergun, fluidised plateau, momentum exchange)
+and ``tfm.*`` (tfm/verification.py, two-fluid model: manufactured solution, Haff cooling, closures,
+solids mass). Each module declares ``CASES`` {name: function} and ``SLOW`` (names run only when
+asked for).
 
 A case is a function with keyword parameters (diameter, density, stiffness, restitution, ...)
 returning records {name, measured, expected, rel_error, unit, note, tolerance}. ``--set`` reaches
@@ -23,20 +25,27 @@ from .overrides import parse_override
 
 SUITES = ("dem", "coupling", "tfm")
 """The engines' verification modules, ``SUITE.verification``; a case is shown as ``SUITE.NAME``."""
+ADDED = {"dem": ("studies.verify_dem",)}
+"""Modules of studies whose cases join a suite after the engine's own (cases on a reference case's
+bed rather than on the engine alone)."""
 
 
 def _modules() -> dict:
-    return {suite: importlib.import_module(f"{suite}.verification") for suite in SUITES}
+    """{suite: [its modules]}: the engine's ``SUITE.verification`` first, then those ADDED to it."""
+    return {suite: [importlib.import_module(name) for name in (f"{suite}.verification",) + ADDED.get(suite, ())]
+            for suite in SUITES}
 
 
 def suites() -> dict:
     """{case name: function} of every suite, names prefixed with the suite."""
-    return {f"{suite}.{name}": fn for suite, mod in _modules().items() for name, fn in mod.CASES.items()}
+    return {f"{suite}.{name}": fn for suite, mods in _modules().items() for mod in mods
+            for name, fn in mod.CASES.items()}
 
 
 def slow_cases() -> set:
     """Cases that take a minute or more: run only when named (or their suite is)."""
-    return {f"{suite}.{name}" for suite, mod in _modules().items() for name in getattr(mod, "SLOW", ())}
+    return {f"{suite}.{name}" for suite, mods in _modules().items() for mod in mods
+            for name in getattr(mod, "SLOW", ())}
 
 
 def keywords(fn) -> dict:
