@@ -137,12 +137,12 @@ class Numerics:
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())
-    tfm_cfl: float = key(10.0, doc="TFM: largest gas CFL number max |u_g| dt / h a step may start with (h "
+    tfm_cfl: float = key(20.0, doc="TFM: largest gas CFL number max |u_g| dt / h a step may start with (h "
                          "the cell diameter, u_g of the last step): dt is cut below numerics.tfm_dt where the jet "
                          "needs it, and the run stops (exit 1, one line) if that would be below the failed-step "
                          "floor. The implicit step is stable beyond 1; the bound keeps the jet's time "
-                         "resolution (the zhao2008-slot reference reaches 6.9 at dt 5e-4 s; at dt 1e-2 s, CFL "
-                         "above 100, it gave five times the pressure drop)", rule=r.positive())
+                         "resolution (the zhao2008-slot runs reach 9.8 / 12.2 at d_m/d_p = 5 / 4 at dt 5e-4 s; "
+                         "at dt 1e-2 s, CFL above 100, it gave five times the pressure drop)", rule=r.positive())
     tfm_initial_fraction: float = key(0.65, doc="TFM: solids fraction patched below bed_height at t = 0",
                                       rule=r.open_interval(0.0, 0.74))
 
