@@ -40,6 +40,7 @@ import pathlib
 import numpy as np
 
 from . import atomic, comparability, experiment, figures, metrics, profiles, runs, tables
+from .citations import cite
 from .errors import SceneError
 from .result_jackknife import batch_count, derived_with_error
 from .figures import Panel, Series
@@ -571,7 +572,7 @@ def build(loaded, data, heights, command="", warn=None):
                              "solids velocity, solids hold-up and (when present) granular temperature."})
     index = {"command": command, "runs": [str(r.path) for r in loaded], "data": [d.name for d in data],
              "warnings": warnings,
-             "figures": [{"file": n, "caption": c} for n, (_, c) in figs.items()], "tables": index_tables}
+             "figures": [{"file": n, "caption": cite(c)} for n, (_, c) in figs.items()], "tables": index_tables}
     out["index.json"] = (json.dumps(index, indent=2) + "\n").encode()
     return out
 

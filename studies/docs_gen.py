@@ -4,9 +4,12 @@ A test regenerates them and compares with the committed files, so the docs canno
 """
 import pathlib
 
+from .citations import cite
 from .effect_catalog import REGISTRY
 from .scene import SECTIONS
 from .schema import describe
+
+BIBLIOGRAPHY = "bibliography.md"   # from docs/, where the generated pages go
 
 
 def _type(tp) -> str:
@@ -36,8 +39,8 @@ def effects_md() -> str:
         need = f"required for {', '.join(group.required_for)}" if group.required_for else "optional"
         lines += [f"## {group.name} ({need})", "", group.doc, ""]
         for e in REGISTRY.members(group.name):
-            lines += [f"### `{e.name}`", "", f"{e.doc}. Models: {', '.join(e.models)}.", "",
-                      f"    {e.equation}", "", f"Source: {e.source}."]
+            lines += [f"### `{e.name}`", "", f"{cite(e.doc, BIBLIOGRAPHY)}. Models: {', '.join(e.models)}.", "",
+                      f"    {e.equation}", "", f"Source: {cite(e.source, BIBLIOGRAPHY)}."]
             if e.requires:
                 lines.append(f"Requires: {', '.join(e.requires)}.")
             if e.params:

@@ -1,4 +1,5 @@
 """Plain-text views of a scene and of the effects registry, for the terminal and for docs."""
+from .citations import cite
 from .derived import derived_quantities
 from .scene import SECTIONS
 from .schema import describe
@@ -31,11 +32,11 @@ def resolved_toml(scene) -> str:
 
 
 def check_text(scene) -> str:
-    lines = [f"# scene {scene.name}: {scene.scene.title}", f"# source: {scene.scene.source}", "",
+    lines = [f"# scene {scene.name}: {scene.scene.title}", f"# source: {cite(scene.scene.source)}", "",
              resolved_toml(scene), "# derived quantities"]
     for d in derived_quantities(scene):
         value = f"{d.value:.6g}" if isinstance(d.value, float) else str(d.value)
-        lines.append(f"#   {d.label:38s} {value:>12s} {d.unit:6s} {d.note}")
+        lines.append(f"#   {d.label:38s} {value:>12s} {d.unit:6s} {cite(d.note)}")
     return "\n".join(lines)
 
 
@@ -48,9 +49,9 @@ def effects_text(registry, model=None) -> str:
         need = f" (one required for {', '.join(group.required_for)})" if group.required_for else " (optional)"
         lines.append(f"{group.name}: {group.doc}{need}")
         for e in members:
-            lines.append(f"  {e.name:32s} [{','.join(e.models)}] {e.doc}")
+            lines.append(f"  {e.name:32s} [{','.join(e.models)}] {cite(e.doc)}")
             lines.append(f"      {e.equation}")
-            lines.append(f"      source: {e.source}")
+            lines.append(f"      source: {cite(e.source)}")
             for p in e.params:
                 lines.append(f"      {p.name} = {p.default!r} {p.unit}: {p.doc}")
             if e.requires:
