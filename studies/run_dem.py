@@ -16,7 +16,7 @@ driver's (studies.driver.loop); this module is the CFD-DEM's adapter to it (CfdD
    (studies.particle_averages, studies.gas_averages);
 4. the checkpoint (particles, contact history, gas, averages and the driver's series: one file,
    dem.checkpoint); snapshots (particles VTU when outputs.particles_vtk, gas XDMF when
-   outputs.fields_xdmf);
+   outputs.fields_xdmf; the time series DIR/snapshots/particles.pvd and gas.xdmf, studies.driver.snapshots);
 5. run.json: the driver's cost record plus the coupled particle-steps per second, the split of the
    loop's wall time (locate, void, gas, forces, dem) and the gas's own split per gas step
    (assembly, solve and Krylov iterations of its three systems; coupling.gas_vans.VansGas.split).

@@ -21,7 +21,8 @@ driver's (studies.driver.loop); this module is the TFM's adapter to it (TFMRun):
    plain time averages (as the CFD-DEM gas), the pressure as gauge (+ operating.outlet_pressure);
 5. DIR/checkpoint.npz: solver state, recorder sums and the driver's series (tfm.run; one file per
    MPI rank); field snapshots (solids fraction, granular temperature, both velocities, pressure) as
-   XDMF under DIR/snapshots/NNNN/ (meshes.export, written atomically) when outputs.fields_xdmf;
+   XDMF under DIR/snapshots/NNNN/ (meshes.export, written atomically) when outputs.fields_xdmf,
+   all of them one time series in DIR/snapshots/fields.xdmf (studies.driver.snapshots);
 6. run.json: the driver's cost record plus unknowns, Newton iterations, dt cuts, LU
    factorisations, the solids balance, the bounds of alpha_s and Theta, the spout viscosities.
 

@@ -10,8 +10,9 @@
    added to the averages when the step ends inside (average_start, average_end] (both ends to
    WINDOW_TOL end_time, so a clock summed step by step is not a step off), a snapshot under
    DIR/snapshots/NNNN/ (NNNN = t / outputs.snapshot_interval) each time simulated time passes a
-   multiple of outputs.snapshot_interval (listed with its time in DIR/snapshots/index.json and the
-   ParaView collections DIR/snapshots/STEM.pvd, studies.driver.snapshots), a checkpoint each time
+   multiple of outputs.snapshot_interval (listed with its time in DIR/snapshots/index.json, the
+   ParaView collections DIR/snapshots/STEM.pvd of the VTU files and one XDMF time series
+   DIR/snapshots/STEM.xdmf of the fields, studies.driver.snapshots), a checkpoint each time
    it passes a multiple of outputs.checkpoint_interval, and the progress bar;
 4. SIGINT/SIGTERM: the step in progress ends, a checkpoint is written, one line, exit 130/143;
    a step that fails for good (StepFailed): the model's last accepted state is checkpointed when it
@@ -142,6 +143,8 @@ def _drive(scene, out, adapter, resume, log, comm):
         next_snap = next_multiple(t_start, o.snapshot_interval)
         snapshots_on = o.fields_xdmf or o.particles_vtk
         snapshot_index = SnapshotIndex(out / "snapshots", resumed_at=t_start if restart is not None else None)
+        if snapshot_index.dropped and adapter.rank == 0:
+            snapshot_index.write()     # the series list no snapshot after the checkpoint, even if none is written again
         bar = Progress(end, label=adapter.model, unit="s simulated", start=t_start,
                        stream=None if comm.rank == 0 else open("/dev/null", "w"))
         with deferred_stop(comm) as stop:

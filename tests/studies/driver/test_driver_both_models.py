@@ -143,10 +143,11 @@ def test_an_out_that_cannot_be_a_folder_is_refused_before_computing(settled, tmp
     assert err.count("\n") == 0 and "--out: must be a folder this user can write" in err
 
 
-@pytest.mark.parametrize("model, stems", [("tfm", ["fields"]), ("dem", ["gas", "particles"])])
-def test_snapshots_are_paraview_time_series(model, stems, settled, tmp_path):
+@pytest.mark.parametrize("model, stems, series", [("tfm", ["fields"], "fields"), ("dem", ["gas", "particles"], "gas")])
+def test_snapshots_are_paraview_time_series(model, stems, series, settled, tmp_path):
     """Snapshots every 1 ms: DIR/snapshots/STEM.pvd lists each VTU with its simulated time, and every
-    listed file opens with meshio with the fields both models name alike."""
+    listed file opens with meshio with the fields both models name alike; the fields' one XDMF file
+    DIR/snapshots/SERIES.xdmf holds every snapshot, read step by step with its time by meshio."""
     import json
     import xml.etree.ElementTree as ET
     import meshio
@@ -165,3 +166,10 @@ def test_snapshots_are_paraview_time_series(model, stems, settled, tmp_path):
             else:
                 assert {"gas_velocity", "pressure"} <= set(data.point_data)
                 assert np.all(np.isfinite(data.point_data["pressure"]))
+    with meshio.xdmf.TimeSeriesReader(out / "snapshots" / f"{series}.xdmf") as reader:
+        points, _ = reader.read_points_cells()
+        assert reader.num_steps == len(index)
+        for k, entry in enumerate(index):
+            t, point_data, _ = reader.read_data(k)
+            assert t == entry["t"] and {"gas_velocity", "pressure"} <= set(point_data)
+            assert point_data["pressure"].shape[0] == points.shape[0] and np.all(np.isfinite(point_data["pressure"]))
