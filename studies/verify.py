@@ -20,6 +20,7 @@ import inspect
 import json
 import textwrap
 
+from .citations import cite
 from .errors import SceneError
 from .overrides import parse_override
 
@@ -102,7 +103,7 @@ def run_cases(cases: dict, items=()) -> list:
                 raise
             given = ", ".join(f"{k}={v!r}" for k, v in mine.items())
             raise SceneError("--set", f"{name} with {given}: {exc}") from None
-        records += [{"case": name, **rec} for rec in found]
+        records += [{"case": name, **rec, "note": cite(rec.get("note", ""))} for rec in found]
     return records
 
 
@@ -112,7 +113,7 @@ def listing(cases) -> str:
     slow = slow_cases()
     lines = []
     for name, fn in cases.items():
-        paragraph = " ".join((inspect.getdoc(fn) or "").split("\n\n")[0].split())
+        paragraph = cite(" ".join((inspect.getdoc(fn) or "").split("\n\n")[0].split()))
         mark = " [slow: runs only when named]" if name in slow else ""
         lines.append(f"{name}{mark}")
         lines += textwrap.wrap(paragraph, 100, initial_indent="    ", subsequent_indent="    ")
