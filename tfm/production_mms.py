@@ -3,7 +3,8 @@
 The coupled backward-Euler residual the solver runs (tfm.coupled_forms.coupled_residual: P1-P1 with
 PSPG, the gas advection by SUPG and the solids by the scene's choice, Gidaspow drag, Syamlal-O'Brien
 and Lun viscosities, Lun solids pressure with g0, based-ktgf friction and the soft packing bound,
-DG0 solids fraction with implicit upwind facet fluxes) plus the sources that make these fields the
+DG0 solids fraction with implicit upwind facet fluxes, first order or from the vertex-limited
+reconstruction of tfm.limited_slopes) plus the sources that make these fields the
 exact solution on the unit square, t in [0, T] (Roache 2002, the method of manufactured solutions):
 
     alpha_s = 0.3 + 0.1 sin(pi x) sin(pi y) cos t          (below friction: 0.2 .. 0.4)
@@ -38,6 +39,7 @@ from tfm.coupled_forms import (exchange_coefficient, coupled_residual, momentum_
                                solids_viscosities)
 from tfm.closures.granular_energy import viscous_stress
 from tfm.closures.strain_rate import strain_rate
+from tfm.limited_slopes import LimitedSlopes
 from tfm.params import TFMParams
 from tfm.phase_momentum import gas_stress
 from tfm.solver import _constants, mixed_space
@@ -92,10 +94,12 @@ class ManufacturedRun:
         theta = self.exact[4]
         dx = ufl.dx(metadata={"quadrature_degree": 4})
         ds = ufl.ds(domain=self.mesh)
+        self.slopes = LimitedSlopes(self.W.sub(3).collapse()[0]) if self.params.solids_transport == "muscl" else None
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c, self.params.closures,
                                     dx, ds, ds, stabilise_pressure=True, gas_advection=self.params.gas_advection,
                                     solids_advection=self.params.solids_advection, theta_old=theta,
-                                    sources=sources(self.params.closures, self.c, x, self.t))
+                                    sources=sources(self.params.closures, self.c, x, self.t),
+                                    reconstruction=None if self.slopes is None else (self.slopes.slope, self.slopes.centre))
         self._p_corner = fem.Function(self.W.sub(2).collapse()[0])
         self.problem = NonlinearProblem(residual, self.w, bcs=self._bcs())
         self.newton = NewtonSolver(self.mesh.comm, self.problem)
@@ -103,6 +107,7 @@ class ManufacturedRun:
         self.newton.krylov_solver.setType("preonly")
         self.newton.krylov_solver.getPC().setType("lu")
         self.newton.krylov_solver.getPC().setFactorSolverType("mumps")
+        self._alpha_dofs = self.W.sub(3).collapse()[1]
         self._interpolate_exact(self.w_n)
 
     def _bcs(self):
@@ -135,6 +140,8 @@ class ManufacturedRun:
             self.time.value = float(self.time.value) + dt
             self._p_corner.x.array[:] = P_SCALE * (1.0 + 0.2 * math.sin(float(self.time.value)))
             self.w.x.array[:] = self.w_n.x.array
+            if self.slopes is not None:   # the limited slopes of the old alpha_s, as tfm.solver does
+                self.slopes.update(self.w_n.x.array[self._alpha_dofs])
             _, converged = self.newton.solve(self.w)
             if not converged:
                 raise RuntimeError(f"manufactured run: Newton failed at t = {float(self.time.value):g}")

@@ -1,7 +1,7 @@
 """Verification cases of the two-fluid model (issue 5) against analytic and hand-computed results.
 
 Each case takes keyword overrides and returns records {name, measured, expected, rel_error, unit,
-note, tolerance} (dem.verification.record). ``CASES`` maps case names to functions, ``SLOW`` those
+note, tolerance} (meshes.verification_record). ``CASES`` maps case names to functions, ``SLOW`` those
 that take minutes (none yet); ``spoutbed verify`` runs them as ``tfm.NAME`` (studies/verify.py).
 The set-ups (``mms_errors``, ``HaffCooling``, ``ClosureStates``/``CLOSURE_CHECKS``,
 ``closed_box_transport``) are what tests/tfm/test_flow_mms.py, test_granular_energy_verification.py,
@@ -590,14 +590,16 @@ PRODUCTION_TIME_ORDER = 1.0
 """Backward Euler with lagged coefficients."""
 
 
-def production_mms(solids_advection="upwind-viscosity", gas_advection="supg"):
-    """The production step (tfm.production_mms: both phases, time dependent, advective, the default
-    stabilisation and DG0 transport) against its manufactured solution: observed orders in space
-    (N 16 -> 32, dt 5e-4 s over 0.005 s) and in time (self-convergence on N 16, dt = 0.2 s / 16 ->
-    / 32), each within 0.2 of the expected order (the pressure's one-sided)."""
+def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg", solids_transport="muscl"):
+    """The production step (tfm.production_mms: both phases, time dependent, advective, the
+    stabilisation and transport zhao2008-slot runs with: gas SUPG, solids SUPG outside the dilute
+    limit, the vertex-limited reconstruction) against its manufactured solution: observed orders in
+    space (N 16 -> 32, dt 5e-4 s over 0.005 s) and in time (self-convergence on N 16, dt = 0.2 s / 16
+    -> / 32), each within 0.2 of the expected order (the pressure's one-sided)."""
     from tfm.params import TFMParams
     from tfm.production_mms import FIELDS, space_orders, time_orders
-    params = TFMParams(element="P1-P1", solids_advection=solids_advection, gas_advection=gas_advection)
+    params = TFMParams(element="P1-P1", solids_advection=solids_advection, gas_advection=gas_advection,
+                       solids_transport=solids_transport)
     errors, space = space_orders((8, 16, 32), dt=5e-4, t_end=0.005, params=params)
     diffs, time = time_orders(16, (8, 16, 32), 0.2, params=params)
     records = []
@@ -608,7 +610,8 @@ def production_mms(solids_advection="upwind-viscosity", gas_advection="supg"):
             tolerance = max(tolerance, abs(space[-1, col] - expected) / expected)
         records.append(record(f"{name} order in h, N 16->32", space[-1, col], expected, "-",
                               "L2 errors on N = 8, 16, 32: " + ", ".join(f"{e:.3e}" for e in errors[:, col])
-                              + f"; gas {gas_advection}, solids {solids_advection}", tolerance=tolerance))
+                              + f"; gas {gas_advection}, solids {solids_advection}, transport {solids_transport}",
+                              tolerance=tolerance))
     for col, name in enumerate(FIELDS):
         records.append(record(f"{name} order in dt, T/16->T/32", time[-1, col], PRODUCTION_TIME_ORDER, "-",
                               "differences between dt and dt/2 on N = 16: "

@@ -1,7 +1,8 @@
 """The production TFM step against its manufactured solution (tfm/production_mms.py).
 
 Observed orders of the fields of `spoutbed verify tfm.production_mms` (P1-P1, PSPG, gas SUPG,
-solids upwind viscosity, DG0 upwind transport, backward Euler): in space P1 velocities 2, DG0
+solids SUPG outside the dilute limit, the vertex-limited solids-fraction reconstruction, backward
+Euler: zhao2008-slot's numerics): in space P1 velocities 2, DG0
 solids fraction 1, PSPG pressure at least 1; in time 1. The gas velocity does not converge in time
 on N = 16 (the difference between the dt and dt/2 solutions stays at 4.3e-3 from T/16 on, with
 SUPG or the upwind viscosity alike): the PSPG parameter tau = alpha/(alpha rho/dt + beta + ...)
