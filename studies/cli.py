@@ -76,7 +76,18 @@ def build_parser():
     p.add_argument("--vary", action="append", default=[], metavar="SECTION.KEY=V1,V2,...",
                    help="values of a scene key (repeatable: the cartesian product), e.g. numerics.mesh_ratio=2,3,4,5")
     p.add_argument("--models", default="tfm,dem", metavar="M1,M2", help="models to run (default tfm,dem)")
-    p.add_argument("--jobs", type=int, default=1, metavar="N", help="runs at a time (default 1)")
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="runs at a time (default 1); the workers of a cluster the sweep starts "
+                        "(dask, dask-slurm, dask-pbs)")
+    p.add_argument("--executor", default="local", metavar="local|dask|dask-slurm|dask-pbs",
+                   help="where the runs execute: local processes (default), dask.distributed workers, or workers in "
+                        "Slurm/PBS jobs through dask-jobqueue (studies/sweep_dask.py)")
+    p.add_argument("--scheduler", metavar="ADDR",
+                   help="with --executor dask: the address of a running dask scheduler, e.g. tcp://host:8786 "
+                        "(default: a LocalCluster of --jobs workers)")
+    p.add_argument("--executor-option", action="append", default=[], metavar="KEY=VALUE",
+                   help="keyword of the cluster the sweep starts (LocalCluster, SLURMCluster, PBSCluster), e.g. "
+                        "queue=normal, cores=4, memory=8GB, walltime=04:00:00 (repeatable)")
     p = sub.add_parser("compare", help="runs against each other and against measurements: figures and tables")
     p.add_argument("runs", nargs="+", metavar="RUN_DIR", help="folders of finished runs (or of a sweep)")
     p.add_argument("--data", action="append", default=[], metavar="NAME|FILE",

@@ -124,15 +124,21 @@ def cmd_bench(args):
 
 
 def cmd_sweep(args):
-    """`spoutbed sweep SCENE --vary KEY=V1,V2 --models tfm,dem --out DIR [--jobs N]` (studies/sweep.py)."""
-    from . import sweep
+    """`spoutbed sweep SCENE --vary KEY=V1,V2 --models tfm,dem --out DIR [--jobs N] [--executor dask
+    [--scheduler ADDR]]` (studies/sweep.py, studies/sweep_dask.py)."""
+    from . import sweep, sweep_dask
     if args.jobs < 1:
         raise SceneError("--jobs", "must be at least 1", args.jobs)
+    options = sweep_dask.check(args.executor, args.scheduler, args.executor_option)
     jobs = sweep.plan(args.scene, args.overrides, sweep.parse_vary(args.vary), sweep.parse_models(args.models),
                       args.out)
+    out = _refuse_existing_file(args.out)
     from .driver.folder import locked
-    with locked(_refuse_existing_file(args.out)):
-        outcomes = sweep.run_sweep(jobs, args.scene, args.overrides, args.out, n_jobs=args.jobs)
+    with sweep_dask.executor(args.executor, args.scheduler, args.jobs, options, out) as runner:
+        # a dask cluster gets every unfinished run at once and runs one per worker thread
+        n_jobs = args.jobs if runner is None else max(1, len(jobs))
+        with locked(out):
+            outcomes = sweep.run_sweep(jobs, args.scene, args.overrides, args.out, n_jobs=n_jobs, runner=runner)
     failed = [o.job.name for o in outcomes if o.status != "finished"]
     print(f"sweep: {len(outcomes) - len(failed)} of {len(outcomes)} runs finished; index "
           f"{pathlib.Path(args.out) / sweep.INDEX}" + (f"; failed: {', '.join(failed)}" if failed else ""))

@@ -30,7 +30,9 @@ Outputs in DIR, rewritten after every run (so they describe an interrupted sweep
 
 Every combination is validated (load_scene with its overrides, for its model) before anything runs
 or is written; a bad value is a one-line SceneError naming the key (exit 2). The runner is injectable:
-`run_sweep(..., runner=f)` calls ``f(job, argv, log_path) -> exit code`` instead of a subprocess.
+`run_sweep(..., runner=f)` calls ``f(job, argv, log_path) -> exit code`` instead of a subprocess; the
+dask executor (``--executor dask``, studies/sweep_dask.py) is such a runner, starting the same
+subprocess on a dask worker, so all of the above holds on a cluster too.
 """
 import itertools
 import json
@@ -151,6 +153,8 @@ def check_finished(job):
 
 CHILDREN = set()
 """The run processes a sweep has started and not yet waited for (a signal is passed on to them)."""
+STOPPERS = set()
+"""Callables ``f(signum)`` that pass a signal on to runs elsewhere (the dask executor's stop event)."""
 
 
 def forward_signal(signum):
@@ -158,6 +162,8 @@ def forward_signal(signum):
     for child in list(CHILDREN):
         if child.poll() is None:
             child.send_signal(signum)
+    for stop in list(STOPPERS):
+        stop(signum)
 
 
 def subprocess_runner(command=None, threads=None):
