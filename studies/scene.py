@@ -137,6 +137,10 @@ class Numerics:
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())
+    tfm_pspg_tau: str = key("transient", doc="TFM P1-P1 pressure stabilisation parameter: 'transient' "
+                            "(alpha rho/dt in it; the discrete problem changes with dt) or 'steady' "
+                            "(2 alpha rho |u_g|/h instead, free of dt; tfm/pressure_stabilisation.py, docs/tfm.md)",
+                            rule=r.one_of("transient", "steady"))
     tfm_cfl: float = key(20.0, doc="TFM: largest gas CFL number max |u_g| dt / h a step may start with (h "
                          "the cell diameter, u_g of the last step): dt is cut below numerics.tfm_dt where the jet "
                          "needs it, and the run stops (exit 1, one line) if that would be below the failed-step "

@@ -72,6 +72,7 @@ _KEYS = {
     "TFMParams.gas_advection": "numerics.tfm_gas_advection",
     "TFMParams.solids_advection": "numerics.tfm_solids_advection",
     "TFMParams.solids_transport": "numerics.tfm_solids_transport",
+    "TFMParams.pspg_tau": "numerics.tfm_pspg_tau",
     "TFMParams.front_back_gap": "geometry.depth",
     "FrictionalViscositySchaeffer.": "effects.frictional-viscosity-schaeffer.",
     "FrictionalViscositySrivastavaSundaresan.": "effects.frictional-viscosity-srivastava-sundaresan.",
@@ -214,7 +215,7 @@ def tfm_params(scene) -> tp.TFMParams:
     return _built(lambda: tp.TFMParams(particles=particles, gas=gas, closures=c, solids_wall=wall, inlet=inlet,
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        gas_advection=n.tfm_gas_advection,
-                                       solids_advection=n.tfm_solids_advection,
+                                       solids_advection=n.tfm_solids_advection, pspg_tau=n.tfm_pspg_tau,
                                        solids_transport=n.tfm_solids_transport,
                                        front_back_gap=front_back_gap(scene),
                                        bed_height=static_bed_height(scene)))

@@ -208,7 +208,7 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
                      gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None,
-                     sources=None, reconstruction=None, ds_periodic=None):
+                     sources=None, reconstruction=None, ds_periodic=None, pspg_tau="transient"):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
@@ -223,6 +223,8 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     residuals of SUPG and PSPG, so that the stabilisation stays consistent with them.
     ``reconstruction`` = (s, x_c): the solids fraction's facet values from the limited slopes of
     tfm.limited_slopes (lagged), or None (first-order upwind).
+    ``pspg_tau``: the PSPG parameter of tfm.pressure_stabilisation, "transient" (alpha rho/dt in
+    it) or "steady" (2 alpha rho |u_g^n|/h instead: free of dt; tfm.params.PSPG_TAU).
     ``ds_periodic``: the sides of a strip periodic in x (tfm.solver ``periodic_sides``), where each
     phase keeps the traction of its interior stress, -(sigma n) . v ds: no condition there, so that a
     flow independent of x satisfies the side rows as it does the periodic ones; or None."""
@@ -282,7 +284,11 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     mixture_flux = alpha_g * u_g + alpha_s * u_s
     mixture = -ufl.inner(mixture_flux, ufl.grad(q)) * dx + ufl.inner(mixture_flux, n) * q * ds_all
     if stabilise_pressure:
-        tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, c.dt)
+        if pspg_tau == "steady":
+            speed = ufl.sqrt(ufl.inner(u_gn, u_gn) + SLIP_FLOOR ** 2)
+            tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, speed=speed)
+        else:
+            tau = stabilisation_parameter(alpha_gn, c.rho_g, c.mu_g, beta, h, c.dt)
         mixture += pressure_stabilisation(tau, r_g, q, dx)
     transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow,
                                                                          reconstruction=reconstruction)

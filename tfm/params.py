@@ -19,6 +19,7 @@ from coupling.closures.drag import DRAG_LAWS
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
 """Velocity-pressure pairs of the coupled solver and their velocity degree (the pressure is P1)."""
 SOLIDS_TRANSPORT = ("upwind", "muscl")
+PSPG_TAU = ("transient", "steady")
 """Solids-fraction facet values: first-order upwind, or the limited linear reconstruction of
 tfm.limited_slopes (second order where smooth)."""
 ADVECTION = ("upwind-viscosity", "supg", "supg-dilute-viscosity")
@@ -300,6 +301,8 @@ class TFMParams:
     dilute solids in the jet and above the bed develop grid-scale velocities (docs/tfm.md)."""
     solids_transport: str = "upwind"
     """Solids-fraction transport, one of SOLIDS_TRANSPORT."""
+    pspg_tau: str = "transient"
+    """The P1-P1 pressure stabilisation's parameter, one of PSPG_TAU (tfm.pressure_stabilisation)."""
     front_back_gap: Optional[float] = None
     """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
     When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
@@ -317,6 +320,7 @@ class TFMParams:
         _choice(self, "gas_advection", ADVECTION)
         _choice(self, "solids_advection", ADVECTION)
         _choice(self, "solids_transport", SOLIDS_TRANSPORT)
+        _choice(self, "pspg_tau", PSPG_TAU)
         if self.front_back_gap is not None:
             _positive(self, "front_back_gap")
         value = self.initial_alpha_s

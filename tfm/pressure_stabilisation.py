@@ -25,11 +25,17 @@ express inside a cell. tau is lagged (old state); R is implicit.
 import ufl
 
 
-def stabilisation_parameter(alpha, rho, mu, beta, h, dt=None):
-    """tau = alpha / (alpha rho/dt + beta + 4 alpha mu/h^2) (module docstring); steady without dt."""
+def stabilisation_parameter(alpha, rho, mu, beta, h, dt=None, speed=None):
+    """tau = alpha / (alpha rho/dt + beta + 4 alpha mu/h^2) (module docstring); without dt, the
+    time scale of the step is replaced by the cell's advective one when ``speed`` |u^n| is given,
+    tau = alpha / (2 alpha rho |u^n|/h + beta + 4 alpha mu/h^2), the dt-free parameter of the steady
+    SUPG/PSPG literature (Tezduyar 1992's advective and viscous limits): the discrete problem then
+    does not change with dt, which a dt in tau makes it do (Bochev, Gunzburger & Shadid 2004)."""
     resistance = beta + 4.0 * alpha * mu / h ** 2
     if dt is not None:
         resistance = resistance + alpha * rho / dt
+    elif speed is not None:
+        resistance = resistance + 2.0 * alpha * rho * speed / h
     return alpha / resistance
 
 

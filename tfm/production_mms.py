@@ -99,7 +99,8 @@ class ManufacturedRun:
                                     dx, ds, ds, stabilise_pressure=True, gas_advection=self.params.gas_advection,
                                     solids_advection=self.params.solids_advection, theta_old=theta,
                                     sources=sources(self.params.closures, self.c, x, self.t),
-                                    reconstruction=None if self.slopes is None else (self.slopes.slope, self.slopes.centre))
+                                    reconstruction=None if self.slopes is None else (self.slopes.slope, self.slopes.centre),
+                                    pspg_tau=self.params.pspg_tau)
         self._p_corner = fem.Function(self.W.sub(2).collapse()[0])
         self.problem = NonlinearProblem(residual, self.w, bcs=self._bcs())
         self.newton = NewtonSolver(self.mesh.comm, self.problem)

@@ -291,8 +291,8 @@ class TFMSolver:
                                     gas_advection=params.gas_advection, solids_advection=params.solids_advection,
                                     front_back=self._front_back_coefficients(),
                                     theta_old=self.theta, reconstruction=self.reconstruction,
-                                    ds_periodic=None if periodic_sides is None else ds(periodic_sides)
-                                    ) + self._wall_terms(ds)
+                                    ds_periodic=None if periodic_sides is None else ds(periodic_sides),
+                                    pspg_tau=params.pspg_tau) + self._wall_terms(ds)
         if periodic_sides is not None:
             residual += self._x_periodic_terms()
         self._refactor = True

@@ -590,7 +590,8 @@ PRODUCTION_TIME_ORDER = 1.0
 """Backward Euler with lagged coefficients."""
 
 
-def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg", solids_transport="muscl"):
+def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg", solids_transport="muscl",
+                   pspg_tau="transient"):
     """The production step (tfm.production_mms: both phases, time dependent, advective, the
     stabilisation and transport zhao2008-slot runs with: gas SUPG, solids SUPG outside the dilute
     limit, the vertex-limited reconstruction) against its manufactured solution: observed orders in
@@ -599,7 +600,7 @@ def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg
     from tfm.params import TFMParams
     from tfm.production_mms import FIELDS, space_orders, time_orders
     params = TFMParams(element="P1-P1", solids_advection=solids_advection, gas_advection=gas_advection,
-                       solids_transport=solids_transport)
+                       solids_transport=solids_transport, pspg_tau=pspg_tau)
     errors, space = space_orders((8, 16, 32), dt=5e-4, t_end=0.005, params=params)
     diffs, time = time_orders(16, (8, 16, 32), 0.2, params=params)
     records = []
@@ -610,7 +611,8 @@ def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg
             tolerance = max(tolerance, abs(space[-1, col] - expected) / expected)
         records.append(record(f"{name} order in h, N 16->32", space[-1, col], expected, "-",
                               "L2 errors on N = 8, 16, 32: " + ", ".join(f"{e:.3e}" for e in errors[:, col])
-                              + f"; gas {gas_advection}, solids {solids_advection}, transport {solids_transport}",
+                              + f"; gas {gas_advection}, solids {solids_advection}, transport {solids_transport}, "
+                              f"PSPG tau {pspg_tau}",
                               tolerance=tolerance))
     for col, name in enumerate(FIELDS):
         records.append(record(f"{name} order in dt, T/16->T/32", time[-1, col], PRODUCTION_TIME_ORDER, "-",
