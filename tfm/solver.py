@@ -24,7 +24,10 @@ new factorisation at every Newton iterate (the scheme without reuse) before dt i
 rejected and retried from the saved state with dt/2 when Newton fails (or the factorisation), when a
 field is not finite, or when alpha_s < -BOUND_TOL or alpha_s > alpha_max + OVERPACK_TOL; dt grows back
 (x2 after GROW_AFTER accepted steps) up to params.time.dt. Below params.time.dt_min the solver
-raises TFMStepError and keeps the last accepted state: unconverged fields are never returned.
+raises TFMStepError and keeps the last accepted state: unconverged fields are never returned. A
+step starts at most at the gas Courant number params.time.cfl_max (``_courant_limited``). An
+accepted state's alpha_s has the Newton tolerance's round-off negatives removed conservatively
+(tfm.positive_fraction), so 0 <= alpha_s holds exactly.
 
 Boundaries (meshes.tags): INLET gas u_g = (0, c u_in(t)) on the inlet's velocity dofs (Inlet.velocity_at,
 a plug profile along +z; the dofs it shares with a no-slip wall stay 0), with u_in the superficial
