@@ -155,7 +155,7 @@ class TFMRun:
         return self.report.dt
 
     def sample(self):
-        self.max_cfl = max(self.max_cfl, self.solver.gas_courant_rate() * self.report.dt)
+        self.max_cfl = max(self.max_cfl, self.solver.courant_rate * self.report.dt)
         return self.recorder.sample(self.report)
 
     def accumulate(self, dt):

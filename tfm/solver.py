@@ -322,6 +322,9 @@ class TFMSolver:
             ufl.sqrt(ufl.inner(ufl.split(self.w_n)[0], ufl.split(self.w_n)[0])) / ufl.CellDiameter(mesh),
             Q_alpha.element.interpolation_points())
         self.positivity = PositiveFraction(Q_alpha, self._alpha_dofs)
+        self.courant_rate = None
+        """gas_courant_rate() of the last accepted state (set in _accept; None after patch_bed or
+        load_state): what the next step's CFL limit and the run's record both read."""
 
     # ---- set-up -----------------------------------------------------------------------------
     def _facets(self, tag):
@@ -545,6 +548,7 @@ class TFMSolver:
     def patch_bed(self, alpha_s=None, bed_height=None):
         """alpha_s = initial_alpha_s in cells whose centre lies below bed_height (seed 001: 0.65 below
         0.10 m), 0 above; both phases at rest, p = 0, Theta = 0 (INITIAL_THETA when transported)."""
+        self.courant_rate = None
         alpha_s = self.params.initial_alpha_s if alpha_s is None else alpha_s
         bed_height = self.params.bed_height if bed_height is None else bed_height
         self.w_n.x.array[:] = 0.0
@@ -582,6 +586,7 @@ class TFMSolver:
         self.t, self.dt = float(arrays["t"]), float(arrays["dt"])
         self._accepted_in_row = int(arrays.get("accepted_in_row", 0))
         self.positivity.removed = float(arrays.get("negatives_removed", 0.0))
+        self.courant_rate = None
 
     # ---- stepping ---------------------------------------------------------------------------
     def _set_inlet(self, t):
@@ -670,7 +675,7 @@ class TFMSolver:
         cfl = self.params.time.cfl_max
         if cfl is None:
             return dt
-        rate = self.gas_courant_rate()
+        rate = self.courant_rate if self.courant_rate is not None else self.gas_courant_rate()
         if rate * dt <= cfl:
             return dt
         limited = cfl / rate
@@ -695,5 +700,6 @@ class TFMSolver:
         if cuts == 0 and self._accepted_in_row >= GROW_AFTER and dt < self.params.time.dt:
             self.dt = min(2.0 * dt, self.params.time.dt)
             self._accepted_in_row = 0
+        self.courant_rate = self.gas_courant_rate()
         return StepReport(self.t, dt, iterations, cuts)
 
