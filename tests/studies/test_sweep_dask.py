@@ -172,7 +172,9 @@ def test_sigterm_to_a_dask_sweep_stops_its_runs_at_their_checkpoints(tmp_path):
     """The local sweep's signal test on a LocalCluster of two workers: SIGTERM to the sweep, each run stops
     at its checkpoint (143, one line in its log), the sweep exits 143; the same command finishes both."""
     out = tmp_path / "sweep"
-    command = [*sweep_command(out), "--executor", "dask"]
+    # 0.2 s, not the local test's 0.04 s: the second run waits for the first one's form compilation,
+    # and a run of 0.04 s could end inside the stop file's one-second poll (a failure seen in CI)
+    command = [*sweep_command(out), "--set", "numerics.end_time=0.2", "--executor", "dask"]
     env = {**os.environ, "NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
     proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     runs = [out / "tfm-numerics.inlet_cells=2", out / "tfm-numerics.inlet_cells=3"]
