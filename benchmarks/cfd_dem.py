@@ -6,7 +6,7 @@ interphase forces, gas dt and DEM sub-steps), without the run driver's outputs (
 checkpoints, snapshots):
 
 1. the bed: ``--settled FILE`` (settled.npz of `spoutbed settle`), else a bed settled once by
-   studies.dem_bed.settle_scene into $SPOUTBED_BENCH_CACHE (default ~/.cache/spoutbed/bench)/
+   studies.runs.dem_bed.settle_scene into $SPOUTBED_BENCH_CACHE (default ~/.cache/spoutbed/bench)/
    cfd_dem_SCENE_<hash of the scene keys>/ and reused (takes minutes the first time);
 2. ``--warmup`` gas steps untimed (numba compilation, the fast assembly's first-call check against
    dolfinx, the first neighbour build), then ``--steps`` gas steps timed;
@@ -48,8 +48,8 @@ def settled_bed(scene, settled=None, log=print):
         if not path.is_file():
             raise SystemExit(f"bench cfd-dem: --settled {path}: no such file (settled.npz of `spoutbed settle`)")
         return path
-    from studies.dem_bed import settle_scene
-    from studies.scene_text import resolved_toml
+    from studies.runs.dem_bed import settle_scene
+    from studies.scene.scene_text import resolved_toml
     key = hashlib.sha1(resolved_toml(scene).encode()).hexdigest()[:10]
     cache = Path(os.environ.get("SPOUTBED_BENCH_CACHE", Path.home() / ".cache" / "spoutbed" / "bench"))
     folder = cache / f"cfd_dem_{scene.name}_{key}"
@@ -61,14 +61,14 @@ def settled_bed(scene, settled=None, log=print):
 
 
 def build(scene, bed):
-    """(CfdDem loop, Simulation) of the scene from the settled bed, as studies.run_dem builds them."""
+    """(CfdDem loop, Simulation) of the scene from the settled bed, as studies.runs.run_dem builds them."""
     from coupling.cfd_dem_loop import CfdDem
     from dem.checkpoint import load_checkpoint
     from dem.checkpoint import restart as restart_dem
     from meshes.build import build_mesh
-    from studies.coupling_params import coupling_params
-    from studies.dem_bed import dem_config
-    from studies.meshing import geometry_of, mesh_spec_of
+    from studies.scene.coupling_params import coupling_params
+    from studies.runs.dem_bed import dem_config
+    from studies.scene.meshing import geometry_of, mesh_spec_of
     bundle = build_mesh(geometry_of(scene), mesh_spec_of(scene))
     state, _ = load_checkpoint(bed)
     sim = restart_dem(dem_config(scene, state.x.shape[0]), bed)
@@ -151,7 +151,7 @@ def main(argv=None):
     import numba
     if args.threads:
         numba.set_num_threads(args.threads)
-    from studies.scene import load_scene
+    from studies.scene.scene import load_scene
     scene = load_scene(args.scene, args.overrides, models=["dem"])
     if args.clock == "cpu":
         use_cpu_clock()

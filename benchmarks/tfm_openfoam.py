@@ -9,7 +9,7 @@ same scene, run for the same simulated time, each on one core, one after the oth
    DIR/openfoam/result.nc + run.json (model openfoam-tfm), so `spoutbed compare DIR/tfm
    DIR/openfoam` puts the two side by side;
 4. printed: for each code the cells, wall and CPU seconds per simulated second, the time step, the
-   maximum spout velocity and the fountain height (studies.profiles, on the averaged fields), the
+   maximum spout velocity and the fountain height (studies.analysis.profiles, on the averaged fields), the
    cost ratio OpenFOAM / TFM and the load average before and after each run; the closures' departures
    from the scene; all of it also in DIR/bench.json.
 
@@ -52,7 +52,7 @@ def window_overrides(scene, end: float) -> list[str]:
 def kept(out, end, log=print):
     """run.json of a finished run in out (None when there is none); SceneError when it ran to
     another simulated time than `end` (its figures would not be those asked for)."""
-    from studies import runs
+    from studies.outputs import runs
     if not runs.is_finished(out):
         return None
     record = json.loads((Path(out) / "run.json").read_text())
@@ -85,7 +85,7 @@ def run_openfoam(scene, out, log=print) -> dict:
     from benchmarks.openfoam import case as of_case
     from benchmarks.openfoam import results as of_results
     from benchmarks.openfoam import runner
-    from studies import results
+    from studies.outputs import results
     record = kept(out, scene.numerics.end_time, log)
     if record is not None:
         return record
@@ -127,7 +127,8 @@ def _prune(folder):
 
 def figures(out, record) -> dict:
     """The row of the table of one finished run folder."""
-    from studies import profiles, runs
+    from studies.analysis import profiles
+    from studies.outputs import runs
     run = runs.load_run(out)
     vmax, zmax = profiles.max_spout_velocity(run.ds)
     sim = record["simulated_s"]
@@ -168,7 +169,7 @@ def main(argv=None):
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE")
     ap.add_argument("--only", choices=CODES, help="run one of the two codes only")
     args = ap.parse_args(argv)
-    from studies.scene import load_scene
+    from studies.scene.scene import load_scene
     base = load_scene(args.scene, args.overrides, models=["tfm"])
     overrides = args.overrides + window_overrides(base, args.end)
     scene = load_scene(args.scene, overrides, models=["tfm"])
@@ -198,7 +199,7 @@ def main(argv=None):
     print("where the OpenFOAM case differs from the scene:\n" + "\n".join(f"  - {n}" for n in notes))
     if len(rows) == 2:
         print(f"compare them: spoutbed compare {out / 'tfm'} {out / 'openfoam'} --out {out / 'compare'}")
-    from studies import atomic
+    from studies.outputs import atomic
     atomic.write_json(out / "bench.json", {"scene": scene.name, "end_s": args.end, "overrides": overrides,
                                            "rows": rows, "load": loads, "differences": notes})
     return 0

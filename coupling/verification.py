@@ -3,7 +3,7 @@
 Each case takes keyword overrides (diameter m, density kg/m3, drag effect name, gas model "A"/"B",
 ...) and returns records {name, measured, expected, rel_error, unit, note, tolerance}
 (meshes.verification_record). ``CASES`` maps case names to functions, ``SLOW`` names those that take
-a minute or more; ``spoutbed verify`` runs them as ``coupling.NAME`` (studies/verify.py) and
+a minute or more; ``spoutbed verify`` runs them as ``coupling.NAME`` (studies/runs/verify.py) and
 tests/coupling/test_coupling_verification.py calls the same functions.
 
 The gas lives on a 2D x-z rectangle (meshes.rectangle) of a pseudo-2D bed of depth D;

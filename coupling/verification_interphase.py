@@ -15,7 +15,7 @@ from the paper (never the code's own function).
   Koch & Ladd (2001) in the form of Benyahia, Syamlal & O'Brien (2006).
 
 Same contract as coupling/verification.py (``CASES``, ``SLOW``; records of
-meshes.verification_record); studies/verify.py adds these to the ``coupling`` suite.
+meshes.verification_record); studies/runs/verify.py adds these to the ``coupling`` suite.
 """
 from __future__ import annotations
 

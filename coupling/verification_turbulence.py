@@ -11,7 +11,7 @@ typed here from the papers (never the code's own functions or coefficients).
   decay does not reach.
 
 Same contract as coupling/verification.py (``CASES``, ``SLOW``; records of
-meshes.verification_record); studies/verify.py adds these to the ``coupling`` suite.
+meshes.verification_record); studies/runs/verify.py adds these to the ``coupling`` suite.
 """
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ Public API (one idea per module):
                         function, flag, packing and critical time; law_module(contact) looks it up
   dem.insertion         insert_random(radii, lo, hi, walls=None, inside=None, seed=0, gap=0.0)
   dem.settle            settle(sim, ke_per_particle=5e-12, ...), bed_height, packing_fraction,
-                        sphere_slab_volume (a scene's bed: studies.dem_bed)
+                        sphere_slab_volume (a scene's bed: studies.runs.dem_bed)
   dem.checkpoint        save_checkpoint(path, sim), load_checkpoint(path), restart(config, path)
   dem.snapshot          write_particles_vtk(path, x, radius, v, w=None), write_snapshot(path, sim)
   dem.verification      CASES: name -> function(**overrides) -> [record]

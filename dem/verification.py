@@ -5,7 +5,7 @@ youngs_modulus Pa, poisson, speed m/s, mu, steps_per_contact, ...) and returns a
 {name, measured, expected, rel_error, unit, note}. ``CASES`` maps case names to functions; the
 lead wires it into ``spoutbed verify`` (``--set key=value`` becomes a keyword override). The slow
 packing fraction of the settled zhao2008-slot bed, a reference case's bed rather than the engine's,
-is in studies/verify_dem.py (``dem.packing_fraction`` all the same).
+is in studies/runs/verify_dem.py (``dem.packing_fraction`` all the same).
 """
 from __future__ import annotations
 
@@ -149,4 +149,4 @@ CASES = {
     "rolling_five_sevenths": rolling_five_sevenths,
     "energy_conservation": energy_conservation,
 }
-SLOW = set()   # none here: the slow dem.packing_fraction (minutes of settling) is in studies/verify_dem.py
+SLOW = set()   # none here: the slow dem.packing_fraction (minutes of settling) is in studies/runs/verify_dem.py

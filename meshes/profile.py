@@ -15,7 +15,7 @@ plane) have the same right-hand outline:
 
 The slot mirrors it about x = 0; the cone keeps the axis r = 0 as a
 boundary.  Everything here is plain geometry on (horizontal, z) pairs, shared by meshes
-(SlotGeometry, ConicalGeometry) and studies.dem_bed (the V-base column of settle_slot_bed).
+(SlotGeometry, ConicalGeometry) and studies.runs.dem_bed (the V-base column of settle_slot_bed).
 """
 
 from __future__ import annotations

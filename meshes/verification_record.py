@@ -1,5 +1,5 @@
 """The record every verification case returns (dem.verification, coupling.verification,
-tfm.verification; shown by studies.verify)."""
+tfm.verification; shown by studies.runs.verify)."""
 
 
 def record(name, measured, expected, unit="", note="", tolerance=None):

@@ -87,7 +87,7 @@ def build_parser():
                         "(dask, dask-slurm, dask-pbs)")
     p.add_argument("--executor", default="local", metavar="local|dask|dask-slurm|dask-pbs",
                    help="where the runs execute: local processes (default), dask.distributed workers, or workers in "
-                        "Slurm/PBS jobs through dask-jobqueue (studies/sweep_dask.py)")
+                        "Slurm/PBS jobs through dask-jobqueue (studies/runs/sweep_dask.py)")
     p.add_argument("--scheduler", metavar="ADDR",
                    help="with --executor dask: the address of a running dask scheduler, e.g. tcp://host:8786 "
                         "(default: a LocalCluster of --jobs workers)")

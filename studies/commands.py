@@ -3,10 +3,10 @@ import pathlib
 import sys
 
 from .errors import NotAvailable, SceneError
-from .scene import load_scene, shipped_scenes
+from .scene.scene import load_scene, shipped_scenes
 
 def cmd_check(args):
-    from .scene_text import check_text
+    from .scene.scene_text import check_text
     scene = load_scene(args.scene, args.overrides, models=[args.model] if args.model else None)
     print(check_text(scene))
 
@@ -22,20 +22,20 @@ def cmd_mesh(args):
     scene = load_scene(args.scene, args.overrides)
     out = _refuse_existing_file(args.out)
     from .driver.folder import locked
-    from .mesh_job import mesh_scene
+    from .runs.mesh_job import mesh_scene
     with locked(out):        # a folder that cannot be written is refused before the meshing
         mesh_scene(scene, out)
 
 
 def cmd_run(args):
     """`spoutbed run SCENE --model M --out DIR`: the engine's run_scene writes result.nc, run.json,
-    snapshots and checkpoints into DIR (studies.run_dem, studies.run_tfm)."""
+    snapshots and checkpoints into DIR (studies.runs.run_dem, studies.runs.run_tfm)."""
     scene = load_scene(args.scene, args.overrides, models=[args.model])
     out = _refuse_existing_file(args.out)
     if args.model == "dem":
-        from .run_dem import run_scene
+        from .runs.run_dem import run_scene
     else:
-        from .run_tfm import run_scene
+        from .runs.run_tfm import run_scene
     summary = run_scene(scene, out, resume=args.resume, log=lambda m: print(m, file=sys.stderr),
                         **({"settled": args.settled} if args.model == "dem" and args.settled else {}))
     if _mpi_rank() == 0:
@@ -50,8 +50,8 @@ def _mpi_rank():
 
 
 def cmd_effects(args):
-    from .effect_catalog import REGISTRY
-    from .scene_text import effects_text
+    from .scene.effect_catalog import REGISTRY
+    from .scene.scene_text import effects_text
     print(effects_text(REGISTRY, args.model))
 
 
@@ -63,21 +63,21 @@ def cmd_scenes(args):
 
 
 def cmd_docs(args):
-    from .docs_gen import write_docs
+    from .report.docs_gen import write_docs
     for path in write_docs(args.out):
         print(f"wrote {path}")
 
 
 def cmd_demo(args):
-    """The default study on the embedded scene, coarse and short (studies/demo.py)."""
-    from .demo import run_demo
+    """The default study on the embedded scene, coarse and short (studies/report/demo.py)."""
+    from .report.demo import run_demo
     run_demo(_refuse_existing_file(args.out), args.overrides)
 
 
 def cmd_settle(args):
     scene = load_scene(args.scene, args.overrides, models=["dem"])
     out = _refuse_existing_file(args.out)
-    from .dem_bed import settle_scene
+    from .runs.dem_bed import settle_scene
     from .driver.folder import locked
     with locked(out):
         bed = settle_scene(scene, out, seed=args.seed, resume=args.resume, log=lambda m: print(m, file=sys.stderr))
@@ -89,7 +89,7 @@ def cmd_settle(args):
 
 
 def cmd_verify(args):
-    from . import verify
+    from .runs import verify
     cases = verify.select(args.cases, verify.suites(), include_slow=args.list)
     if args.list:
         print(verify.listing(cases))
@@ -131,8 +131,8 @@ def cmd_bench(args):
 
 def cmd_sweep(args):
     """`spoutbed sweep SCENE --vary KEY=V1,V2 --models tfm,dem --out DIR [--jobs N] [--executor dask
-    [--scheduler ADDR]]` (studies/sweep.py, studies/sweep_dask.py)."""
-    from . import sweep, sweep_dask
+    [--scheduler ADDR]]` (studies/runs/sweep.py, studies/runs/sweep_dask.py)."""
+    from .runs import sweep, sweep_dask
     if args.jobs < 1:
         raise SceneError("--jobs", "must be at least 1", args.jobs)
     options = sweep_dask.check(args.executor, args.scheduler, args.executor_option)
@@ -152,9 +152,9 @@ def cmd_sweep(args):
 
 
 def cmd_compare(args):
-    """`spoutbed compare RUN_DIR... --data NAME|FILE --out DIR` (studies/compare.py)."""
+    """`spoutbed compare RUN_DIR... --data NAME|FILE --out DIR` (studies/report/compare.py)."""
     import shlex
-    from .compare import compare
+    from .report.compare import compare
     argv = [*args.runs, *(a for d in args.data for a in ("--data", d)), *(a for h in args.at for a in ("--at", h)),
             "--out", args.out]
     command = "spoutbed compare " + " ".join(shlex.quote(a) for a in argv)
@@ -166,6 +166,6 @@ def cmd_compare(args):
 
 
 def cmd_report(args):
-    """`spoutbed report DIR [--out FILE]` (studies/report.py)."""
-    from .report import report
+    """`spoutbed report DIR [--out FILE]` (studies/report/report.py)."""
+    from .report.report import report
     print(f"wrote {report(args.folder, args.out)}")

@@ -103,3 +103,33 @@ def test_dem_loads_neither_dolfinx_nor_gmsh():
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.split()[-2:] == ["False", "False"], out.stdout
+
+
+STUDIES_FLOW = ("scene", "outputs", "driver", "runs", "analysis", "report")
+"""studies/ subpackages in the order a study flows (docs/design.md): each imports of studies only
+the package's own floor (cli, commands, errors, citations, log_levels and the data), itself and
+those before it."""
+STUDIES_FLOOR = ("studies.errors", "studies.citations", "studies.log_levels")
+STUDIES_BACKWARD = {("studies/analysis/piv.py", "studies.report.figures")}
+"""The one import against the flow: the block-movement analysis draws its figures, inside the
+function that draws them."""
+
+
+@pytest.mark.parametrize("index", range(len(STUDIES_FLOW)))
+def test_studies_subpackages_follow_the_flow(index):
+    own = STUDIES_FLOW[index]
+    allowed = STUDIES_FLOOR + tuple(f"studies.{g}" for g in STUDIES_FLOW[:index + 1])
+    broken = []
+    for path in modules(f"studies/{own}"):
+        rel = str(path.relative_to(ROOT))
+        for name, line in imported_modules(path).items():
+            if not name.startswith("studies") or (rel, name) in STUDIES_BACKWARD:
+                continue
+            if not any(name == a or name.startswith(a + ".") for a in allowed):
+                broken.append(f"{rel}:{line} imports {name}")
+    assert not broken, f"studies/{own} may import only {allowed}:\n" + "\n".join(broken)
+
+
+def test_studies_has_no_flat_modules_but_its_floor():
+    flat = sorted(p.stem for p in (ROOT / "studies").glob("*.py"))
+    assert flat == ["__init__", "citations", "cli", "commands", "errors", "log_levels"], flat

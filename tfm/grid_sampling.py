@@ -8,7 +8,7 @@ LinearNDInterpolator; the triangulation is built once and reused for every call,
 every step is cheap), and taken from the nearest point at grid points inside the mesh but outside
 the convex hull of the points (a cell-centre hull stops half a cell short of the walls). Grid
 points outside the mesh (beside a V base) are NaN, as in the CFD-DEM gas sampling
-(studies.gas_averages), so the two models' fields compare cell by cell.
+(studies.runs.gas_averages), so the two models' fields compare cell by cell.
 """
 from __future__ import annotations
 

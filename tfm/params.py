@@ -2,7 +2,7 @@
 
 Every dataclass is frozen and checks itself in ``__post_init__``; a bad value raises
 ``TFMParameterError`` (a ValueError) naming the field and the rule it breaks. Effect and parameter
-names are those of studies/effect_catalog.py, which ``studies/`` turns into these objects; the engine
+names are those of studies/scene/effect_catalog.py, which ``studies/`` turns into these objects; the engine
 never reads files.
 
 Defaults are seed 001's Table 2 for the zhao2008-slot bed (glass, 2.03 mm, air).
@@ -177,7 +177,7 @@ FrictionalViscosity = Union[FrictionalViscositySchaeffer, FrictionalViscositySri
 
 @dataclass(frozen=True)
 class Closures:
-    """Which closure of each group (effect names of studies/effect_catalog.py).
+    """Which closure of each group (effect names of studies/scene/effect_catalog.py).
 
     Optional groups are None when the scene leaves them out: the term is then not in the forms."""
     drag: str = "drag-gidaspow"

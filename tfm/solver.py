@@ -135,7 +135,7 @@ def quadrature_degree(velocity_degree):
 NEWTON_BLOCK_ATOL = 1e-10
 """Absolute Newton tolerance of each field block, as a fraction of its scale (tfm.block_convergence):
 a converged step leaves no block with a residual above 1e-10 of one term of its equation per row
-(1e-8 left a resumed run 2.8e-8 away from the straight one, tests/studies/test_run_tfm.py)."""
+(1e-8 left a resumed run 2.8e-8 away from the straight one, tests/studies/runs/test_run_tfm.py)."""
 
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton

@@ -2,7 +2,7 @@
 
 Each case takes keyword overrides and returns records {name, measured, expected, rel_error, unit,
 note, tolerance} (meshes.verification_record). ``CASES`` maps case names to functions, ``SLOW`` those
-that take minutes (minimum_fluidisation, tfm.fluidisation); ``spoutbed verify`` runs them as ``tfm.NAME`` (studies/verify.py).
+that take minutes (minimum_fluidisation, tfm.fluidisation); ``spoutbed verify`` runs them as ``tfm.NAME`` (studies/runs/verify.py).
 The set-ups (``mms_errors``, ``HaffCooling``, ``ClosureStates``/``CLOSURE_CHECKS``,
 ``closed_box_transport``) are what tests/tfm/test_flow_mms.py, test_granular_energy_verification.py,
 test_closures.py and test_solids_continuity.py call.

@@ -42,7 +42,7 @@ def graded(start: float, stop: float, fine: float, coarse: float, distance: floa
 
 def axes(scene):
     """(x edges, z edges) of the grid (module docstring)."""
-    from studies.meshing import geometry_of, mesh_spec_of
+    from studies.scene.meshing import geometry_of, mesh_spec_of
     profile = geometry_of(scene).profile()
     spec = mesh_spec_of(scene)
     fine, coarse, dist = spec.inlet_cell_size, spec.cell_size, scene.numerics.refine_distance
@@ -95,5 +95,5 @@ def cartesian_section(scene) -> Section:
 
 def area_ratio(scene, section) -> float:
     """Area of the mesh over the area of the scene's outline (1 for a flat base; the staircase of a V)."""
-    from studies.meshing import geometry_of
+    from studies.scene.meshing import geometry_of
     return float(section.areas.sum() / (2.0 * geometry_of(scene).profile().half_area()))

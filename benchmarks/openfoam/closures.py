@@ -1,6 +1,6 @@
 """The scene's TFM closures as OpenFOAM v1912 twoPhaseEulerFoam entries, and where the two differ.
 
-Mapping (the scene's effects as studies.tfm_params resolves them for the project's TFM):
+Mapping (the scene's effects as studies.scene.tfm_params resolves them for the project's TFM):
 
   scene (tfm.params)                       OpenFOAM v1912
   drag-gidaspow / -ergun / -wen-yu         drag GidaspowErgunWenYu / Ergun / WenYu (swarmCorrection none)
@@ -37,8 +37,8 @@ RESIDUAL_ALPHA = 1e-4
 
 
 def params_of(scene):
-    """The project's TFM parameters of the scene (studies.tfm_params: the TFM's own refusals)."""
-    from studies.tfm_params import tfm_params
+    """The project's TFM parameters of the scene (studies.scene.tfm_params: the TFM's own refusals)."""
+    from studies.scene.tfm_params import tfm_params
     return tfm_params(scene)
 
 

@@ -2,9 +2,9 @@
 
 The written times of the case (every write interval, case.py) are read back (foam_text): solids
 fraction, both velocities, pressure and Theta at the cell centres. As the project's runs do
-(studies.run_tfm, docs/results.md):
+(studies.runs.run_tfm, docs/results.md):
 
-- series at the written times: `bed_height` (studies.particle_averages.bed_height on the solids
+- series at the written times: `bed_height` (studies.runs.particle_averages.bed_height on the solids
   fraction sampled onto the grid, packed value numerics.tfm_initial_fraction),
   `particle_kinetic_energy` (sum of 1/2 alpha_s rho_s |u_s|^2 V over the one-cell-deep case, whose
   depth is geometry.depth), `pressure_drop` (the mean gas pressure over the inlet minus the
@@ -13,10 +13,10 @@ fraction, both velocities, pressure and Theta at the cell centres. As the projec
 - fields: the written times inside the averaging window averaged with equal weights (the write
   interval is uniform), solids velocity and Theta phase-weighted <alpha_s f>/<alpha_s> (NaN where
   <alpha_s> < 1e-6), gas velocity and gauge pressure plain, sampled onto the project's averaging
-  grid (studies.results.averaging_grid) by tfm.grid_sampling.GridSampler from the cell centres, NaN
+  grid (studies.outputs.results.averaging_grid) by tfm.grid_sampling.GridSampler from the cell centres, NaN
   outside the scene's outline; batch means over outputs.batch_interval for the standard errors.
 
-model = "openfoam-tfm" (studies.results.MODELS); run.json carries the cost, the time steps and
+model = "openfoam-tfm" (studies.outputs.results.MODELS); run.json carries the cost, the time steps and
 the closures' departures from the scene.
 """
 from __future__ import annotations
@@ -67,7 +67,7 @@ def pressure_log(case) -> tuple[np.ndarray, np.ndarray]:
 
 def grid_inside(scene, x, z):
     """Boolean (len(z), len(x)): grid points inside the scene's outline (meshes.profile)."""
-    from studies.meshing import geometry_of
+    from studies.scene.meshing import geometry_of
     profile = geometry_of(scene).profile()
     zz = np.clip(z, profile.z_bottom, profile.height)
     return np.abs(x)[None, :] <= profile.half_width_at(zz)[:, None]
@@ -105,9 +105,9 @@ def _masked(fields, alpha_grid):
 
 def build_result(scene, info, log=print):
     """The results-schema Dataset of the finished case ``info`` (case.CaseInfo) and the batches."""
-    from studies import results
-    from studies.particle_averages import bed_height
-    from studies.scene_text import resolved_toml
+    from studies.outputs import results
+    from studies.runs.particle_averages import bed_height
+    from studies.scene.scene_text import resolved_toml
     from tfm.grid_sampling import GridSampler
     x, z = results.averaging_grid(scene)
     sampler = GridSampler(info.centroids, x, z, grid_inside(scene, x, z))
@@ -161,8 +161,8 @@ def batches(scene, sampler, window, start, end):
 
 
 def cost_record(scene, info, timing, steps, dts) -> dict:
-    """run.json of the OpenFOAM run (studies.cost fields plus the peer's own keys)."""
-    from studies.cost import Cost
+    """run.json of the OpenFOAM run (studies.outputs.cost fields plus the peer's own keys)."""
+    from studies.outputs.cost import Cost
     simulated = info.end_time
     c = Cost(wall_s=timing["wall_s"], cpu_s=timing["cpu_s"], peak_rss_mb=timing["peak_rss_mb"], steps=steps,
              cells=info.cells, simulated_s=simulated)

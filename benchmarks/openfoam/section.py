@@ -65,7 +65,7 @@ def scene_section(scene, recombine: bool = False) -> Section:
     quadrilaterals when ``recombine`` (module docstring)."""
     from meshes.build import layout_for
     from meshes.occ_model import gmsh_session, mesh_layout
-    from studies.meshing import geometry_of, mesh_spec_of
+    from studies.scene.meshing import geometry_of, mesh_spec_of
     spec = mesh_spec_of(scene)
     layout = layout_for(geometry_of(scene), spec)
     if layout.tdim != 2:

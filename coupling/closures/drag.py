@@ -177,7 +177,7 @@ DRAG_LAWS = {
     "drag-beetstra": beetstra,
     "drag-koch-hill": koch_hill,
 }
-"""Drag laws by their effect names (studies/effect_catalog.py)."""
+"""Drag laws by their effect names (studies/scene/effect_catalog.py)."""
 
 
 def law_for(effect_name):

@@ -1,5 +1,5 @@
 """The averaging window cut into batches (outputs.batch_interval) for the standard errors of
-studies.uncertainty: the driver closes a batch each time simulated time passes average_start + k
+studies.outputs.uncertainty: the driver closes a batch each time simulated time passes average_start + k
 batch_interval; the batch's fields are the adapter's fields of the running sums' increase over the
 batch (Adapter.sums, Adapter.fields_of), so each batch is averaged as the whole window is (plain or
 phase-weighted alike). The batches are checkpointed with the run; beyond KEEP_BATCHES consecutive
@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from ..uncertainty import MAX_BATCHES, weighted_mean
+from ..outputs.uncertainty import MAX_BATCHES, weighted_mean
 
 KEEP_BATCHES = 4 * MAX_BATCHES
 

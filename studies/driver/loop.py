@@ -96,9 +96,9 @@ def drive(scene, out, adapter, resume=False, log=print):
 
 
 def _drive(scene, out, adapter, resume, log, comm):
-    from ..cost import CostMeter
-    from ..progress import Progress
-    from .. import results
+    from ..outputs.cost import CostMeter
+    from .progress import Progress
+    from ..outputs import results
 
     start = _agreed(comm, lambda: _start(adapter, scene, out, resume, log))
     if isinstance(start, list):

@@ -23,7 +23,7 @@ import pathlib
 import xml.etree.ElementTree as ET
 from xml.sax.saxutils import quoteattr
 
-from ..atomic import write_text
+from ..outputs.atomic import write_text
 
 INDEX = "index.json"
 

@@ -26,7 +26,7 @@ RESUMABLE = {"scene": ("title", "source"), "numerics": ("end_time", "average_end
 
 def fingerprint(scene) -> str:
     """Hash of the resolved scene without the RESUMABLE keys: a checkpoint resumes only the same run."""
-    from ..scene_text import resolved_table
+    from ..scene.scene_text import resolved_table
     table = resolved_table(scene)
     for section, keys in RESUMABLE.items():
         for k in keys:

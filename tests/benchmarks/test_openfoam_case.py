@@ -22,7 +22,7 @@ from benchmarks.openfoam import cartesian, case, closures, foam_text, polymesh  
 from benchmarks.openfoam import results as of_results  # noqa: E402
 from benchmarks.openfoam.section import Section  # noqa: E402
 from studies.errors import SceneError  # noqa: E402
-from studies.scene import load_scene  # noqa: E402
+from studies.scene.scene import load_scene  # noqa: E402
 
 HAVE_OPENFOAM = shutil.which("twoPhaseEulerFoam") is not None and shutil.which("checkMesh") is not None
 needs_openfoam = pytest.mark.skipif(not HAVE_OPENFOAM, reason="OpenFOAM v1912 not installed (as root: apt-get "
@@ -176,7 +176,7 @@ def test_case_folder_patches_the_bed_and_sets_the_inlet(tmp_path):
     assert "uniform (0 26.68 0)" in (tmp_path / "0/U.air").read_text()
     assert "endTime          0.05;" in (tmp_path / "system/controlDict").read_text()
     assert "GidaspowErgunWenYu" in (tmp_path / "constant/phaseProperties").read_text()
-    from studies.meshing import geometry_of
+    from studies.scene.meshing import geometry_of
     outline = 2 * geometry_of(sc).profile().half_area()
     assert np.isclose(info.volumes.sum(), outline * sc.geometry.depth, rtol=0.02)
 
@@ -237,7 +237,7 @@ def test_openfoam_accepts_the_mesh_and_runs_a_few_steps(five_steps):
 @pytest.mark.validate
 @needs_openfoam
 def test_the_run_is_read_back_into_the_results_schema(five_steps, tmp_path):
-    from studies import results, runs
+    from studies.outputs import results, runs
     sc, info, _, run = five_steps
     ds = of_results.build_result(sc, info)
     assert ds.attrs["model"] == "openfoam-tfm" and ds["solids_fraction"].shape == (125, 38)
@@ -248,7 +248,7 @@ def test_the_run_is_read_back_into_the_results_schema(five_steps, tmp_path):
                        tmp_path)
     loaded = runs.load_run(tmp_path)
     assert loaded.model == "openfoam-tfm" and loaded.cost["cells"] == info.cells
-    from studies.compare import compare
+    from studies.report.compare import compare
     written = compare([str(tmp_path)], [], str(tmp_path / "compare"), warn=lambda line: None)
     assert any(p.name == "table.csv" for p in written)
     assert "openfoam-tfm" in (tmp_path / "compare" / "table.csv").read_text()

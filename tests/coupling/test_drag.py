@@ -199,7 +199,7 @@ def test_finite_at_zero_slip_and_dilute_limit():
 
 
 def test_names_are_the_catalog_effects():
-    from studies.effect_catalog import REGISTRY
+    from studies.scene.effect_catalog import REGISTRY
 
     assert set(drag.DRAG_LAWS) == {e.name for e in REGISTRY.members("drag")}
     with pytest.raises(KeyError, match="drag-gidaspow"):

@@ -43,10 +43,10 @@ def test_elastic_collision_conserves_energy():
 
 
 def test_overrides_and_cases_registry():
-    from studies import verify
+    from studies.runs import verify
     assert set(CASES) >= {"restitution_linear", "restitution_hertz", "hertz_contact_duration",
                           "rolling_five_sevenths", "energy_conservation"}
-    assert "dem.packing_fraction" in verify.suites()   # the zhao2008 bed's case: studies/verify_dem.py
+    assert "dem.packing_fraction" in verify.suites()   # the zhao2008 bed's case: studies/runs/verify_dem.py
     rec = _one(CASES["restitution_linear"](diameter=3e-3, density=1000.0, stiffness=500.0, restitution=0.8))
     assert rec["expected"] == 0.8 and rec["rel_error"] < 0.01
     with pytest.raises(TypeError):

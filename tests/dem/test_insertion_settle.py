@@ -1,4 +1,4 @@
-"""Insertion, settling, bed height and packing fraction (the zhao2008-slot bed: tests/studies/test_dem_bed.py)."""
+"""Insertion, settling, bed height and packing fraction (the zhao2008-slot bed: tests/studies/runs/test_dem_bed.py)."""
 import math
 
 import numpy as np

@@ -4,7 +4,7 @@ import json
 
 import numpy as np
 
-from studies.results import read_result
+from studies.outputs.results import read_result
 
 
 def finished_run(out, series=("pressure_drop", "particle_kinetic_energy")):

@@ -1,4 +1,4 @@
-"""Synthetic results with known answers, built with studies.results.make_result (never an engine).
+"""Synthetic results with known answers, built with studies.outputs.results.make_result (never an engine).
 
 On the zhao2008-slot averaging grid (4 mm cells: x = +-2, +-6, ... mm, z = 2, 6, ... mm):
 - v_z(x, z) = V(z) f(x), f(x) = clip((R_s - |x|) / w, -1/2, 1), w = 8 mm: flat 1 on |x| <= R_s - w,
@@ -12,9 +12,9 @@ On the zhao2008-slot averaging grid (4 mm cells: x = +-2, +-6, ... mm, z = 2, 6,
 """
 import numpy as np
 
-from studies import results
-from studies.scene import load_scene
-from studies.scene_text import resolved_toml
+from studies.outputs import results
+from studies.scene.scene import load_scene
+from studies.scene.scene_text import resolved_toml
 
 W_SPOUT = 0.008
 

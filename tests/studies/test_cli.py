@@ -2,7 +2,7 @@
 import pytest
 
 from studies.cli import main
-from studies.docs_gen import effects_md, scene_keys_md
+from studies.report.docs_gen import effects_md, scene_keys_md
 
 
 def test_check_prints_resolved_scene_and_derived(capsys):
@@ -21,8 +21,8 @@ def test_check_derives_count_from_bed_height(capsys):
     assert main(["check", "yue2020-rect", "--set", "particles.count=0"]) == 2
     capsys.readouterr()
     import tomllib
-    from studies.derived import derived_quantities
-    from studies.scene import scene_from_table, read_scene_text
+    from studies.scene.derived import derived_quantities
+    from studies.scene.scene import scene_from_table, read_scene_text
     table = tomllib.loads(read_scene_text("yue2020-rect"))
     del table["particles"]["count"]
     rows = {d.label: d.value for d in derived_quantities(scene_from_table(table))}
@@ -73,7 +73,7 @@ def test_sigterm_outside_a_runs_steps_is_one_line_and_143(tmp_path, capsys, monk
     import os
     import signal
     import time
-    from studies import mesh_job
+    from studies.runs import mesh_job
 
     def killed(*args, **kwargs):
         os.kill(os.getpid(), signal.SIGTERM)

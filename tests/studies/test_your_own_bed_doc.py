@@ -3,8 +3,8 @@ a valid profile file."""
 import pathlib
 import re
 
-from studies import experiment
-from studies.scene import load_scene
+from studies.analysis import experiment
+from studies.scene.scene import load_scene
 
 DOC = pathlib.Path(__file__).resolve().parents[2] / "docs" / "your-own-bed.md"
 

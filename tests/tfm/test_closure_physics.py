@@ -54,8 +54,8 @@ from published_closures import (ALPHA_FR, ALPHA_MAX, D_P, DEPTH, E_SS, E_WALL, F
                                  g0_lun, lambda_lun, mu_syamlal_obrien, pressure_lun, wall_dissipation_jj,
                                  wall_shear_jj)
 from rectangles import rectangle_bundle
-from studies.scene import load_scene
-from studies.tfm_params import tfm_params
+from studies.scene.scene import load_scene
+from studies.scene.tfm_params import tfm_params
 from tfm.closures.frictional_stress import STRAIN_RATE_FLOOR
 from tfm.coupled_forms import SLIP_FLOOR, SOLIDS_VISCOSITY_FLOOR, solids_pressure, solids_viscous_stress
 from tfm.params import (FrictionalPressureJohnsonJackson, Gas, GranularTemperatureAlgebraic, GranularTemperaturePDE,

@@ -21,7 +21,7 @@ from scipy.integrate import solve_ivp
 from coupling.turbulence.k_epsilon import STANDARD
 from coupling.turbulence.k_epsilon_step import KEpsilonStep
 from studies.cli import main
-from studies.results import read_result
+from studies.outputs.results import read_result
 from tfm.gas_turbulence import realizable_eddy_viscosity
 
 C3_EPS_PUBLISHED = 1.2   # Elghobashi & Abou-Arab (1983)

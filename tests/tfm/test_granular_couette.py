@@ -35,8 +35,8 @@ import pytest
 
 from published_closures import (conductivity_syamlal, dissipation_lun, mu_syamlal_obrien, pressure_lun,
                                 wall_dissipation_jj, wall_shear_jj)
-from studies.scene import load_scene
-from studies.tfm_params import tfm_params
+from studies.scene.scene import load_scene
+from studies.scene.tfm_params import tfm_params
 from tfm.coupled_forms import SOLIDS_VISCOSITY_FLOOR
 from tfm.granular_couette_ode import PublishedClosures, couette
 from tfm.params import WallJohnsonJackson

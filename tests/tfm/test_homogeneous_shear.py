@@ -25,8 +25,8 @@ import numpy as np
 import pytest
 
 from published_closures import dissipation_lun, mu_syamlal_obrien, pressure_lun
-from studies.scene import load_scene
-from studies.tfm_params import tfm_params
+from studies.scene.scene import load_scene
+from studies.scene.tfm_params import tfm_params
 from tfm.coupled_forms import SOLIDS_VISCOSITY_FLOOR
 from tfm.params import GranularTemperatureAlgebraic, WallNoSlip
 from tfm.sheared_strip import ShearedStrip

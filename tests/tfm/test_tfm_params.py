@@ -42,7 +42,7 @@ def test_inlet_ramp_is_linear_then_constant():
 
 
 def test_effect_names_are_in_the_catalog():
-    from studies.effect_catalog import REGISTRY
+    from studies.scene.effect_catalog import REGISTRY
 
     c = P.Closures()
     names = [c.drag, c.granular_temperature.effect, c.radial_distribution, c.solids_pressure,

@@ -1,6 +1,6 @@
 """Frictional stress of dense solids: frictional pressures, frictional viscosities, packing bound.
 
-Effects (one group each, studies/effect_catalog.py):
+Effects (one group each, studies/scene/effect_catalog.py):
 - frictional pressure: frictional-pressure-ktgf (Fluent's "based-ktgf", seed 001 Table 2),
   frictional-pressure (Johnson & Jackson 1987 with the finite gap floor of OpenFOAM's
   JohnsonJacksonSchaeffer model);

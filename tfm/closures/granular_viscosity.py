@@ -40,4 +40,4 @@ VISCOSITIES = {
     "viscosity-syamlal-obrien": viscosity_syamlal_obrien,
     "viscosity-gidaspow": viscosity_gidaspow,
 }
-"""Shear viscosity closures by effect name (studies/effect_catalog.py)."""
+"""Shear viscosity closures by effect name (studies/scene/effect_catalog.py)."""

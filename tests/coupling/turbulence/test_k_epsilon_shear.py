@@ -9,7 +9,7 @@ from scipy.integrate import solve_ivp
 from coupling import verification_turbulence as vt
 from coupling.turbulence import k_epsilon_step
 from coupling.turbulence.k_epsilon import STANDARD
-from studies.verify import all_within_tolerance, suites
+from studies.runs.verify import all_within_tolerance, suites
 
 
 def test_the_case_passes_and_is_in_the_coupling_suite():

@@ -11,7 +11,7 @@ import pytest
 
 from studies.cli import main
 from studies.driver.folder import locked
-from studies.results import read_result
+from studies.outputs.results import read_result
 
 TINY = {
     "tfm": ["--set", "effects.granular-temperature-pde=off", "--set", "effects.granular-temperature-algebraic=on",
@@ -42,9 +42,9 @@ def run(model, out, settled, *extra):
 
 def adapter_class(model):
     if model == "tfm":
-        from studies.run_tfm import TFMRun
+        from studies.runs.run_tfm import TFMRun
         return TFMRun
-    from studies.run_dem import CfdDemRun
+    from studies.runs.run_dem import CfdDemRun
     return CfdDemRun
 
 
@@ -97,8 +97,8 @@ def test_a_folder_with_a_run_or_in_use_is_refused(model, settled, tmp_path, caps
 def test_batches_and_standard_errors_of_a_run(model, settled, tmp_path):
     """Batches of 0.5 ms: the duration-weighted mean of the batch means of the solids fraction (a
     plain time average in both models) is the window's mean, and the standard errors are finite
-    where the bed is, zero-free, and of Eq. (1) of studies.uncertainty over those batches."""
-    from studies.uncertainty import standard_error
+    where the bed is, zero-free, and of Eq. (1) of studies.outputs.uncertainty over those batches."""
+    from studies.outputs.uncertainty import standard_error
     out = tmp_path / "run"
     assert run(model, out, settled, "--set", "outputs.batch_interval=0.0005") == 0
     ds = read_result(out / "result.nc")
@@ -119,7 +119,7 @@ def test_a_full_disk_at_the_end_is_one_line_and_keeps_the_checkpoint(settled, tm
     """The result cannot be written (ENOSPC injected into the write of result.nc): one line, exit 1,
     no result.nc, and the final checkpoint is there, so --resume writes the result later."""
     import errno
-    from studies import results
+    from studies.outputs import results
     real = results.write_result
 
     def full_disk(ds, out_dir):

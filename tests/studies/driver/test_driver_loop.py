@@ -13,12 +13,12 @@ import signal
 import numpy as np
 import pytest
 
-from studies import results
+from studies.outputs import results
 from studies.driver.adapter import StepFailed
 from studies.driver.folder import locked
 from studies.driver.loop import drive
 from studies.errors import RunFailed, SceneError
-from studies.scene import load_scene
+from studies.scene.scene import load_scene
 
 G = 9.81
 DTS = (1.0e-3, 1.5e-3, 0.5e-3)      # the step lengths, in turn
@@ -315,9 +315,9 @@ def test_a_folder_in_use_is_refused_and_stale_temporaries_go(tmp_path):
 
 def test_batches_give_the_standard_error_and_grow_when_the_run_is_extended(tmp_path):
     """Batches of 1 ms over (5, 20] ms: their means of x, their durations and the standard error
-    of Eq. (1) (studies.uncertainty) computed here from the closed-form steps; then the finished run
+    of Eq. (1) (studies.outputs.uncertainty) computed here from the closed-form steps; then the finished run
     extended to 30 ms (--resume with a later end) has the batches of a straight 30 ms run."""
-    from studies.uncertainty import MAX_BATCHES, merge_batches
+    from studies.outputs.uncertainty import MAX_BATCHES, merge_batches
     scene = scene_of(**{"outputs.batch_interval": 0.001, "numerics.average_end": 0.02})
     out = tmp_path / "run"
     drive(scene, out, Falling(scene), log=lambda m: None)

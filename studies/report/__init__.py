@@ -1,0 +1,1 @@
+"""From numbers to what a reader sees: spoutbed compare, figures, field maps, the HTML report, the demo and the generated docs."""
