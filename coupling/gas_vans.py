@@ -41,6 +41,7 @@ from dolfinx.fem.petsc import (apply_lifting, assemble_matrix, assemble_vector, 
 from mpi4py import MPI
 from petsc4py import PETSc
 
+from coupling.boundary.inlet_schedule import inlet_fraction
 from coupling.fem import fast_assembly
 from coupling import krylov
 from coupling import interpolate as ip
@@ -464,11 +465,10 @@ class VansGas:
         self.beta_us.x.array[:] = np.asarray(beta_us_cell).reshape(-1)
 
     def inlet_superficial_speed(self, t):
-        """U(t) = U min(1, t / ramp_time) (linear ramp): the superficial inlet velocity."""
+        """U(t) = U f(t), f the linear ramp or the schedule (coupling.boundary.inlet_schedule): the
+        superficial inlet velocity."""
         prm = self.params
-        if prm.ramp_time <= 0.0:
-            return prm.inlet_velocity
-        return prm.inlet_velocity * min(1.0, t / prm.ramp_time)
+        return prm.inlet_velocity * inlet_fraction(t, prm.ramp_time, prm.inlet_schedule)
 
     def inlet_speed(self, t):
         """U(t)/eps_in: the interstitial inlet speed that carries the superficial U(t) through

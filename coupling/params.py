@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from coupling.boundary.inlet_schedule import check_schedule
+
 MODELS = ("A", "B")
 WALLS = ("no-slip", "slip")
 VOID_METHODS = ("centres", "smoothed")
@@ -48,7 +50,9 @@ class GasParams:
     the gas only), Zhou et al., J. Fluid Mech. 661 (2010) 482; inlet_velocity m/s (superficial:
     the volume flux per inlet area through the open orifice, normal to the inlet, into the domain;
     VansGas.inlet_speed divides it by the void fraction on the inlet, so that particles resting on
-    the inlet do not throttle the inflow) reached by a linear ramp over ramp_time s (0: at once);
+    the inlet do not throttle the inflow) reached by a linear ramp over ramp_time s (0: at once), or
+    following inlet_schedule, points (t s, fraction of inlet_velocity -) joined linearly
+    (coupling.boundary.inlet_schedule);
     wall "no-slip" or "slip" (u.n = 0 by a penalty); depth m of the pseudo-2D bed (enters only
     the cell volumes of the void fraction); gravity m/s2 along -z; dt s the gas step, adapted to
     cfl_target between dt_min and dt_max when adaptive; degree 2 (P2-P1 Taylor-Hood) or 1 (P1-P1,
@@ -64,6 +68,7 @@ class GasParams:
     model: str = "A"
     inlet_velocity: float = 1.0
     ramp_time: float = 0.0
+    inlet_schedule: tuple = ()
     wall: str = "no-slip"
     depth: float = 0.015
     gravity: float = 9.81
@@ -82,6 +87,12 @@ class GasParams:
         _non_negative(self, "ramp_time", "gravity")
         if not (isinstance(self.inlet_velocity, (int, float)) and math.isfinite(self.inlet_velocity)):
             _fail(self, "inlet_velocity", "must be a finite number", self.inlet_velocity)
+        if self.inlet_schedule:
+            broken = check_schedule(self.inlet_schedule)
+            if broken:
+                _fail(self, "inlet_schedule", broken, self.inlet_schedule)
+            if self.ramp_time > 0:
+                _fail(self, "inlet_schedule", "must not be combined with a ramp_time > 0", self.inlet_schedule)
         _one_of(self, "model", MODELS)
         _one_of(self, "wall", WALLS)
         _one_of(self, "linear_solver", ("iterative", "direct"))

@@ -4,8 +4,8 @@ Every import of every module counts, also those inside functions and the relativ
 bottom: ``meshes`` (gmsh builders; its floors ``meshes.atomic``, ``meshes.profile`` and
 ``meshes.verification_record`` use the standard library and numpy only), ``dem`` (numba, no
 dolfinx: of meshes only those floors), ``coupling`` (CFD-DEM, whose floors ``coupling.closures``,
-``coupling.fem`` and ``coupling.turbulence`` hold what both models share: drag laws and their math,
-FEM helpers, the gas's k-epsilon model; of the project they import only each other), ``tfm`` (of
+``coupling.fem``, ``coupling.turbulence`` and ``coupling.boundary`` hold what both models share: drag
+laws and their math, FEM helpers, the gas's k-epsilon model, the inlet velocity in time; of the project they import only each other), ``tfm`` (of
 coupling only those floors, nothing of dem), ``studies`` on all.
 """
 import ast
@@ -18,7 +18,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PROJECT = {"meshes", "dem", "coupling", "tfm", "studies", "scenes"}
 MESH_FLOORS = ("meshes.atomic", "meshes.profile", "meshes.verification_record")
-MODEL_FLOORS = ("coupling.closures", "coupling.fem", "coupling.turbulence")
+MODEL_FLOORS = ("coupling.closures", "coupling.fem", "coupling.turbulence", "coupling.boundary")
 ALLOWED = {
     "meshes": ("meshes",),
     "dem": ("dem",) + MESH_FLOORS,
@@ -72,7 +72,7 @@ def test_package_imports_only_the_layers_below(package):
 
 
 def test_the_model_floors_import_only_floors():
-    """coupling.closures, coupling.fem and coupling.turbulence, which tfm may import, import of the
+    """coupling.closures, coupling.fem, coupling.turbulence and coupling.boundary, which tfm may import, import of the
     project nothing but those floors (so that tfm reaches nothing else of coupling through them)."""
     floors = [p for floor in MODEL_FLOORS for p in sorted((ROOT / floor.replace(".", "/")).rglob("*.py"))]
     assert floors

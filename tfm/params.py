@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from typing import Optional, Union
 
 from coupling.closures.drag import DRAG_LAWS
+from coupling.boundary.inlet_schedule import check_schedule, inlet_fraction
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
@@ -265,19 +266,26 @@ SolidsWall = Union[WallJohnsonJackson, WallNoSlip, WallFreeSlip]
 @dataclass(frozen=True)
 class Inlet:
     """Gas inlet: superficial velocity (m/s, into the domain: the volume flux per inlet area through the
-    open orifice, whatever the solids resting on it; tfm.solver) reached by a linear ramp over ramp_time (s)."""
+    open orifice, whatever the solids resting on it; tfm.solver) reached by a linear ramp over ramp_time (s),
+    or following schedule, points (t s, fraction of velocity -) joined linearly
+    (coupling.boundary.inlet_schedule)."""
     velocity: float = 26.68
     ramp_time: float = 0.0
+    schedule: tuple = ()
 
     def __post_init__(self):
         _positive(self, "velocity")
         _non_negative(self, "ramp_time")
+        if self.schedule:
+            broken = check_schedule(self.schedule)
+            if broken:
+                _fail(self, "schedule", broken, self.schedule)
+            if self.ramp_time > 0:
+                _fail(self, "schedule", "must not be combined with a ramp_time > 0", self.schedule)
 
     def velocity_at(self, t: float) -> float:
-        """u_in(t) = velocity min(t/ramp_time, 1) (velocity at once when ramp_time is 0)."""
-        if self.ramp_time == 0.0:
-            return self.velocity
-        return self.velocity * min(max(t, 0.0) / self.ramp_time, 1.0)
+        """u_in(t) = velocity f(t): f the ramp or the schedule (coupling.boundary.inlet_schedule)."""
+        return self.velocity * inlet_fraction(t, self.ramp_time, self.schedule)
 
 
 @dataclass(frozen=True)
