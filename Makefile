@@ -6,7 +6,7 @@
 VENV     := .venv
 PY       := $(VENV)/bin/python
 SYSPY    := /usr/bin/python3
-APT_PKGS := python3-dolfinx-real python3-petsc4py-real python3-gmsh python3-venv python3-netcdf4 python3-h5py chromium
+APT_PKGS := python3-dolfinx-real python3-petsc4py-real python3-gmsh python3-venv python3-netcdf4 python3-h5py chromium paraview python3-paraview
 STAMP    := $(VENV)/.spoutbed-installed
 DEMO_OUT ?= demo-out
 

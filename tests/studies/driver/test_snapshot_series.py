@@ -4,33 +4,18 @@ are listed in one file DIR/snapshots/STEM.xdmf that meshio.xdmf.TimeSeriesReader
 step by step with the times of DIR/snapshots/index.json; a run that fails, leaving a snapshot
 written after its last checkpoint, and is resumed ends with the series of the straight run (that
 snapshot once, written again, not twice). The falling body of test_driver_loop as the model, its
-fields on a unit square of 2 x 2 cells: pressure = x (1 + X), gas_velocity = (v, -x) (P2)."""
+fields on a unit square of 2 x 2 cells: pressure = x (1 + X), gas_velocity = (v, -x) (P2)
+(falling_snapshots.FallingFields)."""
 import json
 
 import meshio
 import numpy as np
 import pytest
-from mpi4py import MPI
 
 from studies.driver.loop import drive
 from studies.errors import RunFailed
-from test_driver_loop import Falling, scene_of
-
-
-class FallingFields(Falling):
-    """The falling body whose snapshot is a dolfinx XDMF of two fields made of its state."""
-
-    def snapshot(self, folder, t):
-        from dolfinx import fem, mesh
-        from meshes.export import write_fields_xdmf
-        self.snapshots.append((folder.name, t))
-        square = mesh.create_unit_square(MPI.COMM_WORLD, 2, 2)
-        p = fem.Function(fem.FunctionSpace(square, ("CG", 1)), name="pressure")
-        u = fem.Function(fem.VectorFunctionSpace(square, ("CG", 2)), name="gas_velocity")
-        x, v = self.x, self.v
-        p.interpolate(lambda X: x * (1.0 + X[0]))
-        u.interpolate(lambda X: np.vstack([np.full(X.shape[1], v), np.full(X.shape[1], -x)]))
-        return [write_fields_xdmf(folder, "fields", square, [p, u], t)]
+from falling_snapshots import FallingFields
+from test_driver_loop import scene_of
 
 
 def read_series(path):
