@@ -1,9 +1,11 @@
 """Typed, validated parameters of the two-fluid model (SI units throughout).
 
 Every dataclass is frozen and checks itself in ``__post_init__``; a bad value raises
-``TFMParameterError`` (a ValueError) naming the field and the rule it breaks. Effect and parameter
-names are those of studies/scene/effect_catalog.py, which ``studies/`` turns into these objects; the engine
-never reads files.
+``TFMParameterError`` (a meshes.parameter_fields.ParameterError) naming the field and the rule it breaks,
+the field also as its attribute. Effect and parameter names are those of studies/scene/effect_catalog.py,
+which ``studies/`` turns into these objects; the engine never reads files. An effect's parameters are
+declared once, here (meshes.parameter_fields.declared: default, unit, doc, rule), and the catalog is built
+from these fields.
 
 Defaults are seed 001's Table 2 for the zhao2008-slot bed (glass, 2.03 mm, air).
 """
@@ -14,6 +16,8 @@ from dataclasses import dataclass, field
 from typing import Optional, Union
 
 from coupling.closures.drag import DRAG_LAWS
+from meshes import parameter_fields
+from meshes.parameter_fields import ParameterError, declared
 from coupling.boundary.inlet_schedule import check_schedule, inlet_fraction
 
 
@@ -31,12 +35,27 @@ alpha rho UPWIND_VISCOSITY |u| h (inconsistent: it stays when the mesh is refine
 streamline-upwind Petrov-Galerkin (consistent: the strong residual tested along the streamlines)."""
 
 
-class TFMParameterError(ValueError):
-    """A TFM parameter breaks its rule; the message names the field."""
+class TFMParameterError(ParameterError):
+    """A TFM parameter breaks its rule; the message names the field, as do ``owner`` and ``field``."""
 
 
 def _fail(obj, name, rule, value):
-    raise TFMParameterError(f"{type(obj).__name__}.{name} {rule} (got {value!r})")
+    parameter_fields.fail(obj, name, rule, value, TFMParameterError)
+
+
+def check_declared(obj):
+    """TFMParameterError for the first declared field of ``obj`` that breaks its rule."""
+    parameter_fields.check_declared(obj, TFMParameterError)
+
+
+OPEN_FRACTION = ("range", 0.0, 1.0, "()")
+UP_TO_ONE = ("range", 0, 1, "(]")
+"""Rules of meshes.parameter_fields: a fraction in (0, 1); a restitution or intensity in (0, 1]."""
+
+
+def _friction_packing_limit(doc):
+    """The solids fraction alpha_fr above which friction acts (every frictional closure has one)."""
+    return declared(0.5, unit="-", doc=doc, rule=OPEN_FRACTION)
 
 
 def _number(value):
@@ -69,13 +88,6 @@ def _restitution(obj, *names):
         value = getattr(obj, name)
         if not (_number(value) and 0 < value <= 1):
             _fail(obj, name, "must lie in (0, 1]", value)
-
-
-def _angle(obj, *names):
-    for name in names:
-        value = getattr(obj, name)
-        if not (_number(value) and 0 < value < 90):
-            _fail(obj, name, "must lie in (0, 90) degrees", value)
 
 
 def _choice(obj, name, allowed):
@@ -129,13 +141,13 @@ class GranularTemperatureAlgebraic:
 @dataclass(frozen=True)
 class FrictionalViscositySchaeffer:
     """Effect frictional-viscosity-schaeffer: angle_of_internal_friction (deg), friction_packing_limit (-)."""
-    angle_of_internal_friction: float = 28.5
-    friction_packing_limit: float = 0.5
+    angle_of_internal_friction: float = declared(28.5, unit="deg", doc="angle of internal friction phi",
+                                                 rule=("range", 0.0, 90.0, "()"))
+    friction_packing_limit: float = _friction_packing_limit("solids fraction above which friction acts")
     effect = "frictional-viscosity-schaeffer"
 
     def __post_init__(self):
-        _angle(self, "angle_of_internal_friction")
-        _in_open_unit(self, "friction_packing_limit")
+        check_declared(self)
 
 
 @dataclass(frozen=True)
@@ -149,27 +161,27 @@ class FrictionalViscositySrivastavaSundaresan(FrictionalViscositySchaeffer):
 class FrictionalPressureJohnsonJackson:
     """Effect frictional-pressure: p_fr = Fr (a - a_fr)^n / max(a_max - a, gap_floor)^p; Fr (Pa), n, p,
     gap_floor (-)."""
-    friction_packing_limit: float = 0.5
-    Fr: float = 0.05
-    n: float = 2.0
-    p: float = 5.0
-    gap_floor: float = 0.05
+    friction_packing_limit: float = _friction_packing_limit("solids fraction alpha_fr above which it acts")
+    Fr: float = declared(0.05, unit="Pa", doc="coefficient Fr", rule=("positive",))
+    n: float = declared(2.0, unit="-", doc="exponent n", rule=("positive",))
+    p: float = declared(5.0, unit="-", doc="exponent p", rule=("positive",))
+    gap_floor: float = declared(0.05, unit="-", doc="floor of alpha_max - alpha_s in the denominator",
+                                rule=OPEN_FRACTION)
     effect = "frictional-pressure"
 
     def __post_init__(self):
-        _in_open_unit(self, "friction_packing_limit", "gap_floor")
-        _positive(self, "Fr", "n", "p")
+        check_declared(self)
 
 
 @dataclass(frozen=True)
 class FrictionalPressureKTGF:
     """Effect frictional-pressure-ktgf (Fluent's based-ktgf): the kinetic-theory solids pressure above
     friction_packing_limit (-)."""
-    friction_packing_limit: float = 0.5
+    friction_packing_limit: float = _friction_packing_limit("solids fraction alpha_fr above which it acts")
     effect = "frictional-pressure-ktgf"
 
     def __post_init__(self):
-        _in_open_unit(self, "friction_packing_limit")
+        check_declared(self)
 
 
 FrictionalPressure = Union[FrictionalPressureJohnsonJackson, FrictionalPressureKTGF]
@@ -220,15 +232,13 @@ class Closures:
 @dataclass(frozen=True)
 class WallJohnsonJackson:
     """Effect wall-johnson-jackson: specularity phi' (-), particle-wall restitution_wall e_w (-)."""
-    specularity: float = 0.4
-    restitution_wall: float = 0.9
+    specularity: float = declared(0.4, unit="-", doc="specularity coefficient phi'",
+                                  rule=("range", 0.0, 1.0, "[]"))
+    restitution_wall: float = declared(0.9, unit="-", doc="particle-wall restitution e_w", rule=UP_TO_ONE)
     effect = "wall-johnson-jackson"
 
     def __post_init__(self):
-        value = self.specularity
-        if not (_number(value) and 0 <= value <= 1):
-            _fail(self, "specularity", "must lie in [0, 1]", value)
-        _restitution(self, "restitution_wall")
+        check_declared(self)
 
 
 @dataclass(frozen=True)
@@ -237,15 +247,13 @@ class GasKEpsilon:
     coupling.turbulence), inlet k = 3/2 (I U)^2 and eps = C_mu^(3/4) k^(3/2)/l from the turbulence
     ``intensity`` I (-) and ``length_scale`` l (m); the eddy viscosity mu_t = rho_g C_mu k^2/eps
     joins mu_g in the gas stress."""
-    intensity: float = 0.05
-    length_scale: float = 1e-3
+    intensity: float = declared(0.05, unit="-", doc="inlet turbulence intensity I = u'/U", rule=UP_TO_ONE)
+    length_scale: float = declared(1e-3, unit="m", doc="inlet turbulence length scale l (0.07 times the hydraulic "
+                                   "diameter in Fluent's convention)", rule=("positive",))
     effect = "turbulence-k-epsilon"
 
     def __post_init__(self):
-        value = self.intensity
-        if not (_number(value) and 0 < value <= 1):
-            _fail(self, "intensity", "must lie in (0, 1]", value)
-        _positive(self, "length_scale")
+        check_declared(self)
 
 
 @dataclass(frozen=True)

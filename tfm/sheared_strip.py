@@ -67,7 +67,7 @@ def check_arguments(params: TFMParams, height, cells, wall_speed, alpha_s):
     height and wall_speed > 0, cells a whole number >= 1, alpha_s in (0, alpha_lim) with alpha_lim the
     friction packing limit of ``params`` (the references have no frictional stress) or alpha_max."""
     def refuse(name, rule, value):
-        raise TFMParameterError(f"ShearedStrip.{name} {rule} (got {value!r})")
+        raise TFMParameterError("ShearedStrip", name, rule, value)
 
     for name, value in (("height", height), ("wall_speed", wall_speed)):
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):

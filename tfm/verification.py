@@ -495,7 +495,7 @@ def homogeneous_shear(alpha_s=0.3, shear_rate=100.0, height=0.01, cells=4):
     from tfm.params import GranularTemperatureAlgebraic, TFMParameterError, TFMParams, WallNoSlip
     from tfm.sheared_strip import check_arguments
     if not (isinstance(shear_rate, (int, float)) and math.isfinite(shear_rate) and shear_rate > 0):
-        raise TFMParameterError(f"homogeneous_shear.shear_rate must be a finite number > 0 (got {shear_rate!r})")
+        raise TFMParameterError("homogeneous_shear", "shear_rate", "must be a finite number > 0", shear_rate)
     check_arguments(TFMParams(), height, cells, shear_rate * height, alpha_s)
     published = PublishedClosures()
     theta = homogeneous_theta(published, alpha_s, shear_rate)

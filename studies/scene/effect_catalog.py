@@ -1,10 +1,15 @@
 """Every effect spoutbed knows, declared once with its equation and source.
 
+An effect's parameters are declared once, on the engine's dataclass field (meshes.parameter_fields:
+default, unit, doc, rule); ``declared_params`` reads them from there.
+
 Seeds are the four source papers: 000 Rong & Zhan (2010), 001 the Fluent TFM/DEM
 comparison of the Zhao (2008) slot bed, 002 the OpenFOAM/CFDEM comparison, 003 Vila et al.
 """
+from tfm import params as tp
+
 from . import rules as r
-from .effects import Effect, Group, Param, Registry
+from .effects import Effect, Group, Param, Registry, declared_params
 
 BOTH = ("tfm", "dem")
 DEM = ("dem",)
@@ -165,10 +170,6 @@ def _coupling():
 
 
 def _tfm():
-    frac = r.open_interval(0.0, 1.0)
-    friction_params = (Param("angle_of_internal_friction", "deg", 28.5, "angle of internal friction phi",
-                             r.open_interval(0.0, 90.0)),
-                       Param("friction_packing_limit", "-", 0.5, "solids fraction above which friction acts", frac))
     return [
         Effect("granular-temperature-pde", "granular-temperature", TFM,
                "3/2 [d(alpha_s rho_s Theta)/dt + div(alpha_s rho_s Theta u_s)] = (-p_s I + tau_s):grad u_s "
@@ -200,36 +201,28 @@ def _tfm():
         Effect("frictional-viscosity-schaeffer", "frictional-viscosity", TFM,
                "mu_fr = p_fr sin(phi) / (2 sqrt(I_2D)) for alpha_s > alpha_fr",
                "seed 001 Table 2 (Schaeffer, J. Differ. Equations 66 (1987) 19)", "frictional viscosity",
-               friction_params),
+               declared_params(tp.FrictionalViscositySchaeffer)),
         Effect("frictional-viscosity-srivastava-sundaresan", "frictional-viscosity", TFM,
                "mu_fr = sqrt(2) p_fr sin(phi) / (2 sqrt(S:S + Theta/d^2)) for alpha_s > alpha_fr (critical state)",
                "Srivastava & Sundaresan, Powder Technol. 129 (2003) 72, Eq. 19",
                "frictional viscosity with the granular fluctuations",
-               friction_params),
+               declared_params(tp.FrictionalViscositySrivastavaSundaresan)),
         Effect("frictional-pressure-ktgf", "frictional-pressure", TFM,
                "p_fr = alpha_s rho_s Theta [1 + 2 (1 + e) alpha_s g0] for alpha_s > alpha_fr (the kinetic-theory "
                "pressure, counted once in the momentum; the frictional viscosity scales with it)",
                "seed 001 Table 2 (Fluent's based-ktgf frictional pressure; Lun et al., J. Fluid Mech. 140 (1984) 223)",
-               "frictional pressure from the kinetic theory",
-               (Param("friction_packing_limit", "-", 0.5, "solids fraction alpha_fr above which it acts", frac),)),
+               "frictional pressure from the kinetic theory", declared_params(tp.FrictionalPressureKTGF)),
         Effect("frictional-pressure", "frictional-pressure", TFM,
                "p_fr = Fr (alpha_s - alpha_fr)^n / max(alpha_max - alpha_s, gap_floor)^p for alpha_s > alpha_fr",
                "Johnson & Jackson, J. Fluid Mech. 176 (1987) 67; the gap floor of OpenFOAM's JohnsonJacksonSchaeffer "
                "(alphaDeltaMin)",
                "Johnson-Jackson frictional pressure with a finite gap floor",
-               (Param("friction_packing_limit", "-", 0.5, "solids fraction alpha_fr above which it acts", frac),
-                Param("Fr", "Pa", 0.05, "coefficient Fr", r.positive()),
-                Param("n", "-", 2.0, "exponent n", r.positive()),
-                Param("p", "-", 5.0, "exponent p", r.positive()),
-                Param("gap_floor", "-", 0.05, "floor of alpha_max - alpha_s in the denominator", frac))),
+               declared_params(tp.FrictionalPressureJohnsonJackson)),
         Effect("wall-johnson-jackson", "solids-wall", TFM,
                "tau_w = -pi/6 sqrt(3) phi' alpha_s rho_s g0 sqrt(Theta) u_s,w/alpha_max; granular energy flux "
                "with wall restitution",
                "seed 001 section 3.5 (Johnson & Jackson, J. Fluid Mech. 176 (1987) 67)",
-               "partial slip with specularity",
-               (Param("specularity", "-", 0.4, "specularity coefficient phi'", r.closed_interval(0.0, 1.0)),
-                Param("restitution_wall", "-", 0.9, "particle-wall restitution e_w", r.Between(
-                    "must lie in (0, 1]", 0.0, 1.0000001, False)))),
+               "partial slip with specularity", declared_params(tp.WallJohnsonJackson)),
         Effect("turbulence-k-epsilon", "gas-turbulence", TFM,
                "alpha_g rho_g Dk/Dt = div(alpha_g (mu_g + mu_t/sigma_k) grad k) + alpha_g (P_k - rho_g eps), "
                "eps likewise with C_1 eps/k P_k - C_2 rho_g eps^2/k; mu_t = rho_g C_mu k^2/eps in the gas stress; "
@@ -237,10 +230,7 @@ def _tfm():
                "Launder & Spalding, Comput. Methods Appl. Mech. Eng. 3 (1974) 269; seed 001 section 3.4.2 (k-epsilon "
                "dispersed, inlet intensity)",
                "standard k-epsilon gas, no wall functions nor particle interaction terms yet (docs/turbulence.md)",
-               (Param("intensity", "-", 0.05, "inlet turbulence intensity I = u'/U", r.Between(
-                   "must lie in (0, 1]", 0.0, 1.0000001, False)),
-                Param("length_scale", "m", 1e-3, "inlet turbulence length scale l (0.07 times the hydraulic "
-                      "diameter in Fluent's convention)", r.positive()))),
+               declared_params(tp.GasKEpsilon)),
         Effect("wall-solids-no-slip", "solids-wall", TFM, "u_s = 0 at walls", "standard", "solids stick"),
         Effect("wall-solids-free-slip", "solids-wall", TFM, "u_s.n = 0, tangential stress 0 at walls",
                "standard", "solids slide freely"),

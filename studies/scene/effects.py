@@ -7,9 +7,12 @@ defaults. A scene lists the effects it wants under ``[effects.NAME]``; engines b
 Unknown or conflicting effects and unknown or invalid parameters fail here, before any meshing,
 with a message naming the key.
 """
-from dataclasses import dataclass, field
+from dataclasses import MISSING, dataclass, field
+
+from meshes.parameter_fields import declared_fields
 
 from ..errors import SceneError
+from . import rules
 from .schema import coerce
 
 MODELS = ("tfm", "dem")
@@ -23,6 +26,24 @@ class Param:
     doc: str
     rule: object = None
     kind: type = float
+    source: object = field(default=None, compare=False)
+    """The engine's dataclass field this parameter is declared by (declared_params), or None."""
+
+
+def declared_params(cls, *names) -> tuple:
+    """The Params of an engine class's declared fields (meshes.parameter_fields.declared; only
+    ``names`` if given): name, unit, default, doc and rule are the field's, or its scene form's where
+    the scene gives the parameter otherwise; the field is the Param's ``source``."""
+    return tuple(_declared_param(f) for f in declared_fields(cls, *names))
+
+
+def _declared_param(f) -> Param:
+    meta, scene = f.metadata, f.metadata["scene"]
+    default = scene.get("default", f.default)
+    if default is MISSING or default is None:
+        raise TypeError(f"{f.name}: an effect parameter needs a default (the field's or its scene form's)")
+    return Param(scene.get("name", f.name), scene.get("unit", meta["unit"]), default, scene.get("doc", meta["doc"]),
+                 rules.declared(meta["rule"]), source=f)
 
 
 @dataclass(frozen=True)

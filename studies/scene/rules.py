@@ -1,6 +1,8 @@
 """Value rules for scene keys: each states itself in words, so an error can say which rule broke."""
 from dataclasses import dataclass
 
+from meshes import parameter_fields
+
 
 @dataclass(frozen=True)
 class Rule:
@@ -52,6 +54,20 @@ class AllOf(Rule):
 
     def holds(self, value):
         return all(v in self.choices for v in value)
+
+
+@dataclass(frozen=True)
+class Declared(Rule):
+    """The rule of an engine parameter field, kept as its plain data (meshes.parameter_fields): the
+    words and the check are the engine's own."""
+    data: tuple = ()
+
+    def holds(self, value):
+        return parameter_fields.holds(self.data, value)
+
+
+def declared(data):
+    return Declared(parameter_fields.rule_text(data), tuple(data))
 
 
 def positive():

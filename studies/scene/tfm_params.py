@@ -60,30 +60,26 @@ DT_MIN_FRACTION = 1e-3
 PLANAR_KINDS = ("pseudo2d",)
 """geometry.kind values the planar 2D coupled solver (tfm.solver.TFMSolver) can run."""
 
-# "Class.field" of tfm.params errors -> the scene key to blame
 _KEYS = {
-    "Particles.d": "particles.diameter", "Particles.rho_s": "particles.density",
-    "Particles.e_ss": "particles.restitution", "Particles.alpha_max": "particles.packing_limit",
-    "Gas.rho_g": "gas.density", "Gas.mu_g": "gas.viscosity",
-    "Inlet.velocity": "operating.inlet_velocity", "Inlet.ramp_time": "operating.ramp_time",
-    "TimeStepping.dt": "numerics.tfm_dt", "TimeStepping.t_end": "numerics.end_time",
-    "TimeStepping.dt_min": "numerics.tfm_dt", "TimeStepping.cfl_max": "numerics.tfm_cfl",
-    "TFMParams.initial_alpha_s": "numerics.tfm_initial_fraction",
-    "TFMParams.bed_height": "particles.bed_height", "TFMParams.element": "numerics.tfm_element",
-    "TFMParams.gas_advection": "numerics.tfm_gas_advection",
-    "TFMParams.solids_advection": "numerics.tfm_solids_advection",
-    "TFMParams.solids_transport": "numerics.tfm_solids_transport",
-    "TFMParams.pspg_tau": "numerics.tfm_pspg_tau",
-    "TFMParams.front_back_gap": "geometry.depth",
-    "FrictionalViscositySchaeffer.": "effects.frictional-viscosity-schaeffer.",
-    "FrictionalViscositySrivastavaSundaresan.": "effects.frictional-viscosity-srivastava-sundaresan.",
-    "FrictionalPressureJohnsonJackson.": "effects.frictional-pressure.",
-    "FrictionalPressureKTGF.": "effects.frictional-pressure-ktgf.",
-    "WallJohnsonJackson.": "effects.wall-johnson-jackson.",
-    "GasKEpsilon.": "effects.turbulence-k-epsilon.",
-    "Closures.frictional_viscosity": "effects.frictional-viscosity-schaeffer",
-    "Closures.": "effects",
+    ("Particles", "d"): "particles.diameter", ("Particles", "rho_s"): "particles.density",
+    ("Particles", "e_ss"): "particles.restitution", ("Particles", "alpha_max"): "particles.packing_limit",
+    ("Gas", "rho_g"): "gas.density", ("Gas", "mu_g"): "gas.viscosity",
+    ("Inlet", "velocity"): "operating.inlet_velocity", ("Inlet", "ramp_time"): "operating.ramp_time",
+    ("Inlet", "schedule"): "operating.inlet_schedule",
+    ("TimeStepping", "dt"): "numerics.tfm_dt", ("TimeStepping", "t_end"): "numerics.end_time",
+    ("TimeStepping", "dt_min"): "numerics.tfm_dt", ("TimeStepping", "cfl_max"): "numerics.tfm_cfl",
+    ("TFMParams", "initial_alpha_s"): "numerics.tfm_initial_fraction",
+    ("TFMParams", "bed_height"): "particles.bed_height", ("TFMParams", "element"): "numerics.tfm_element",
+    ("TFMParams", "gas_advection"): "numerics.tfm_gas_advection",
+    ("TFMParams", "solids_advection"): "numerics.tfm_solids_advection",
+    ("TFMParams", "solids_transport"): "numerics.tfm_solids_transport",
+    ("TFMParams", "pspg_tau"): "numerics.tfm_pspg_tau",
+    ("TFMParams", "front_back_gap"): "geometry.depth",
+    ("Closures", "frictional_viscosity"): "effects.frictional-viscosity-schaeffer",
 }
+"""(class, field) of a tfm.params parameter -> the scene key it comes from. A field of an effect's
+class (one with an ``effect`` name) is effects.EFFECT.FIELD; any other field of Closures is the
+effects table (scene_key)."""
 
 
 FRICTIONAL_PRESSURES = {"frictional-pressure": tp.FrictionalPressureJohnsonJackson,
@@ -92,29 +88,29 @@ FRICTIONAL_VISCOSITIES = {"frictional-viscosity-schaeffer": tp.FrictionalViscosi
                           "frictional-viscosity-srivastava-sundaresan": tp.FrictionalViscositySrivastavaSundaresan}
 
 
+def scene_key(owner, field, effect=None):
+    """The scene key of tfm.params parameter ``owner.field`` (a TFMParameterError's owner, field and
+    effect), or None."""
+    if (owner, field) in _KEYS:
+        return _KEYS[owner, field]
+    if effect is not None:
+        return f"effects.{effect}.{field}"
+    return "effects" if owner == "Closures" else None
+
+
 def scene_key_of(field):
-    """The scene key of an engine parameter named "Class.field" (tfm.params), or None."""
-    key = _scene_key(field + " ")
-    return None if key == "scene" else key
-
-
-def _scene_key(message):
-    for prefix, key in _KEYS.items():
-        if message.startswith(prefix):
-            if key.endswith("."):
-                return key + message[len(prefix):].split(" ", 1)[0]
-            return key
-    return "scene"
+    """The scene key of an engine parameter named "Class.field" (tfm.params, as TFMStepError names it), or None."""
+    owner, _, name = field.partition(".")
+    return scene_key(owner, name, getattr(getattr(tp, owner, None), "effect", None))
 
 
 def _built(make):
-    """make() with a TFMParameterError turned into a SceneError naming the scene key."""
+    """make() with a TFMParameterError turned into a SceneError naming the scene key of its field."""
     try:
         return make()
     except tp.TFMParameterError as exc:
-        text = str(exc)
-        field, _, rule = text.partition(" ")
-        raise SceneError(_scene_key(text), f"{rule} (tfm.params {field})") from None
+        key = scene_key(exc.owner, exc.field, exc.effect) or "scene"
+        raise SceneError(key, f"{exc.detail} (tfm.params {exc.owner}.{exc.field})") from None
 
 
 def _in_group(effects, group):

@@ -29,8 +29,9 @@ def test_defaults_are_seed_001_table_2():
     (lambda: P.GranularTemperaturePDE(conductivity="lun"), "GranularTemperaturePDE.conductivity"),
 ])
 def test_bad_values_name_their_field(make, field):
-    with pytest.raises(P.TFMParameterError, match=field.replace(".", r"\.")):
+    with pytest.raises(P.TFMParameterError, match=field.replace(".", r"\.")) as caught:
         make()
+    assert f"{caught.value.owner}.{caught.value.field}".endswith(field)   # the field, not only the words
 
 
 def test_inlet_ramp_is_linear_then_constant():

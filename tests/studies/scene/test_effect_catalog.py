@@ -1,0 +1,53 @@
+"""The effect catalog declares no parameter itself: each effect parameter is an engine dataclass field
+(meshes.parameter_fields.declared) and the catalog's Param is read from it."""
+import dataclasses
+import inspect
+from types import MappingProxyType
+
+from coupling import params as cp
+from dem import params as dp
+from studies.scene import effect_catalog
+from tfm import params as tp
+
+ENGINE_MODULES = (tp, dp, cp)
+
+
+def _field(cls, name):
+    return next(f for f in dataclasses.fields(cls) if f.name == name)
+
+
+def _engine_fields():
+    """Every dataclass field of the engines' parameter modules, by identity."""
+    return {id(f): (cls, f) for module in ENGINE_MODULES for _, cls in inspect.getmembers(module, inspect.isclass)
+            if dataclasses.is_dataclass(cls) and cls.__module__ == module.__name__ for f in dataclasses.fields(cls)}
+
+
+def test_the_catalog_param_is_the_engine_field():
+    """The specularity of wall-johnson-jackson is tfm.params.WallJohnsonJackson.specularity itself: the same
+    field object, its default, unit, doc and rule data."""
+    field = _field(tp.WallJohnsonJackson, "specularity")
+    param = effect_catalog.REGISTRY.effects["wall-johnson-jackson"].param("specularity")
+    assert param.source is field
+    assert (param.default, param.unit, param.doc) == (field.default, field.metadata["unit"], field.metadata["doc"])
+    assert param.rule.data == field.metadata["rule"]
+
+
+def test_changing_the_engine_field_changes_the_catalog(monkeypatch):
+    """A new default, unit or rule on the engine field is what the rebuilt catalog holds and checks."""
+    field = _field(tp.WallJohnsonJackson, "specularity")
+    meta = dict(field.metadata, unit="percent", rule=("range", 0.0, 0.5, "[]"))
+    monkeypatch.setattr(field, "default", 0.25)
+    monkeypatch.setattr(field, "metadata", MappingProxyType(meta))
+    param = effect_catalog.build_registry().effects["wall-johnson-jackson"].param("specularity")
+    assert (param.default, param.unit) == (0.25, "percent")
+    assert param.rule.text == "must lie in [0.0, 0.5]"
+    assert param.rule.holds(0.5) and not param.rule.holds(0.6)
+
+
+def test_every_effect_parameter_comes_from_an_engine_field():
+    fields = _engine_fields()
+    alone = [f"{e.name}.{p.name}" for e in effect_catalog.REGISTRY.effects.values() for p in e.params
+             if id(p.source) not in fields and e.models == ("tfm",)]
+    assert not alone, f"declared only in studies/: {alone}"
+    some = [p for e in effect_catalog.REGISTRY.effects.values() for p in e.params]
+    assert len(some) > 10
