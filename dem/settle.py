@@ -2,7 +2,8 @@
 
 Settling runs in chunks until the mean translational kinetic energy per particle falls below a
 threshold (default 5e-12 J, i.e. v_rms about 1 mm/s for 2 mm glass - the criterion of
-peers/liggghts_bed.sh), with an optional checkpoint after every chunk.
+peers/liggghts_bed.sh), with an optional checkpoint after every chunk and a hook between steps
+(a caller's checkpoints by simulated time, its stop on a signal).
 
 Packing fraction is measured in the bulk: a horizontal slab that excludes the bottom (the floor or
 V-base apex, where the wall orders the first layers) and a top layer of ``top_layer`` diameters below
@@ -57,19 +58,34 @@ def packing_fraction(x, radius, z_lo: float, z_hi: float, cross_section: Callabl
 
 
 def settle(sim, ke_per_particle: float = 5e-12, chunk: int = 1000, max_steps: int = 200_000,
-           checkpoint_path=None, progress: Optional[Callable] = None) -> tuple:
-    """Run sim in chunks until mean translational KE per particle < ke_per_particle (J).
-    Returns (steps, settled, ke_per_particle_final)."""
+           checkpoint_path=None, progress: Optional[Callable] = None, between: Optional[Callable] = None,
+           poll: int = 100) -> tuple:
+    """Run sim until the mean translational KE per particle < ke_per_particle (J), tested at every
+    multiple of ``chunk`` of sim's own step count, and up to step max_steps of that count: a settle
+    resumed from a checkpoint tests at the steps an uninterrupted one does and stops at the same
+    one (a checkpoint at a test step that had passed stops at once).
+    After each test: a checkpoint to ``checkpoint_path``, then ``progress(sim, steps, ke)``.
+    ``between(sim)``: called every ``poll`` steps that do not end the settle, e.g. to checkpoint by
+    simulated time or to stop on a signal (it may raise).
+    Returns (steps taken by this call, settled, final KE per particle)."""
     steps = 0
     ke = sim.kinetic_energy(rotational=False) / max(sim.n, 1)
-    while steps < max_steps:
-        sim.run(chunk)
-        steps += chunk
-        ke = sim.kinetic_energy(rotational=False) / max(sim.n, 1)
-        if checkpoint_path is not None:
-            save_checkpoint(checkpoint_path, sim)
-        if progress is not None:
-            progress(sim, steps, ke)
-        if ke < ke_per_particle:
-            return steps, True, ke
+    if sim.step_count > 0 and sim.step_count % chunk == 0 and ke < ke_per_particle:
+        return steps, True, ke
+    while sim.step_count < max_steps:
+        n = min(chunk - sim.step_count % chunk, max_steps - sim.step_count)
+        if between is not None:
+            n = min(n, poll)
+        sim.run(n)
+        steps += n
+        if sim.step_count % chunk == 0 or sim.step_count >= max_steps:
+            ke = sim.kinetic_energy(rotational=False) / max(sim.n, 1)
+            if checkpoint_path is not None:
+                save_checkpoint(checkpoint_path, sim)
+            if progress is not None:
+                progress(sim, steps, ke)
+            if ke < ke_per_particle:
+                return steps, True, ke
+        if between is not None:
+            between(sim)
     return steps, False, ke

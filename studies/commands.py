@@ -85,7 +85,8 @@ def cmd_settle(args):
           f"{bed.packing_fraction:.3f} (between {bed.packing_window[0] * 1e3:.1f} and "
           f"{bed.packing_window[1] * 1e3:.1f} mm), {bed.steps} steps = {bed.simulated_s:.3f} s simulated in "
           f"{bed.wall_s:.1f} s wall; settled: {bed.settled}")
-    print(f"wrote {out / 'settled.npz'}, {out / 'particles.vtu'}, {out / 'settle.json'}")
+    files = f"{out / 'settled.npz'}, {out / 'particles.vtu'}, {out / 'settle.json'}"
+    print(f"kept {files} as they are" if bed.kept else f"wrote {files}")
 
 
 def cmd_verify(args):

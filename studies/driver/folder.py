@@ -101,7 +101,7 @@ def read_checkpoint(adapter, path):
         run = adapter.peek(path)
         float(run["t"])
     except Exception as exc:   # a truncated zip, another format, a missing key: all the same to the user
-        model = _model_of(path)
+        model = checkpoint_model(path)
         if model and model != adapter.model:      # the other model's checkpoints are laid out otherwise
             raise SceneError("--resume", f"{path} is a checkpoint of the {model} model, not of {adapter.model}; "
                              "choose another --out") from None
@@ -110,7 +110,7 @@ def read_checkpoint(adapter, path):
     return run
 
 
-def _model_of(path) -> str:
+def checkpoint_model(path) -> str:
     """The model a checkpoint names, whichever model's layout it has ('' when it names none):
     ``run.model`` (the TFM's and the driver's) or ``e_run.model`` (dem.checkpoint's extra arrays)."""
     import numpy as np

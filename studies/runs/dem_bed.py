@@ -6,8 +6,9 @@ Also the zhao2008-slot bed without a scene (settle_slot_bed, slot_vbase_outline)
 slow verification case dem.packing_fraction (studies/runs/verify_dem.py).
 """
 import math
+import pathlib
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
@@ -20,10 +21,14 @@ from dem.snapshot import write_snapshot
 from dem.walls import extrude_segments, make_walls, plane, polygon_contains
 from meshes.profile import TaperedProfile, taper_height
 
+from ..driver.folder import CHECKPOINT, remove_stale_temporaries
+from ..driver.progress import Progress
+from ..driver.signals import deferred_stop
 from ..outputs import atomic
 from ..errors import SceneError
 from ..scene.dem_params import dem_laws, time_step_info
 from .dem_walls import particle_walls
+from .settle_checkpoints import BED, REPORT, Checkpoints, kept_report, wall_before
 from ..scene.derived import bed_height_for, derived_quantities
 from ..scene.meshing import geometry_of
 
@@ -42,11 +47,15 @@ class SettledBed:
     bed_height: float
     packing_fraction: float
     packing_window: tuple
+    part_wall_s: float = math.nan       # of this part when resumed (wall_s: the whole settling's)
+    resumed_from_step: int = 0
+    kept: bool = False                  # a finished bed found in the folder and kept
 
     def report(self) -> dict:
         rec = asdict(self)
-        rec["units"] = {"simulated_s": "s", "wall_s": "s", "ke_per_particle": "J", "bed_height": "m",
-                        "packing_window": "m"}
+        rec.pop("kept")
+        rec["units"] = {"simulated_s": "s", "wall_s": "s", "part_wall_s": "s", "ke_per_particle": "J",
+                        "bed_height": "m", "packing_window": "m"}
         return rec
 
 
@@ -108,30 +117,54 @@ def measure(scene, sim):
     return h, packing_fraction(sim.x, sim.radius, window[0], window[1], cross_section_fn(scene)), window
 
 
+def _decades(ke):
+    """Decades the kinetic energy per particle (J) lies below 1e-2 J: the settling bar's progress."""
+    return max(0.0, math.log10(1e-2 / max(ke, 1e-30)))
+
+
 def settle_scene(scene, out_dir, seed=0, max_steps=400_000, log=print, resume=False):
     """Insert (or resume from out_dir/checkpoint.npz), settle, measure; write settled.npz,
-    particles.vtu and settle.json into out_dir. Returns SettledBed."""
-    from ..driver.progress import Progress
+    particles.vtu and settle.json into out_dir, then remove the checkpoint. Returns SettledBed.
+    Checkpoints, SIGINT/SIGTERM and which folder may be used: studies.runs.settle_checkpoints (a
+    finished bed kept on ``resume`` is returned with ``kept`` set). A resumed settling takes the
+    steps an uninterrupted one takes (dem.settle tests at the same steps), so its bed is the same."""
+    out_dir = pathlib.Path(out_dir)
+    record = kept_report(scene, out_dir, seed, resume)
+    if record is not None:
+        log(f"{out_dir / BED} is the settled bed of this scene and seed: kept as it is")
+        return SettledBed(**{f.name: record[f.name] for f in fields(SettledBed) if f.name in record}, kept=True)
+    if out_dir.exists() and remove_stale_temporaries(out_dir):
+        log(f"removed the temporary files of an interrupted write in {out_dir}")
     cfg = dem_config(scene, particle_count(scene), dt=settling_step(scene))
-    ckpt = out_dir / "checkpoint.npz"
+    ckpt = out_dir / CHECKPOINT
     t0 = time.perf_counter()
     if resume and ckpt.exists():
-        sim = restart(cfg, ckpt)
+        sim, before = restart(cfg, ckpt), wall_before(ckpt)
         log(f"resumed from {ckpt} at step {sim.step_count}")
     else:
-        sim = Simulation(cfg, insert(scene, cfg, seed))
+        sim, before = Simulation(cfg, insert(scene, cfg, seed)), 0.0
         log(f"inserted {sim.n} particles in {time.perf_counter() - t0:.1f} s; {sim.timestep.describe()}")
-    bar = Progress(math.log10(1e-2 / KE_SETTLED), label="settling", unit="decades of KE")
+    from_step = sim.step_count
+    bar = Progress(_decades(KE_SETTLED), label="settling", unit="decades of KE")
+    done = [0.0]       # decades of KE so far, shown by the bar
 
     def show(s, steps, ke):
-        bar.update(max(0.0, math.log10(1e-2 / max(ke, 1e-30))), s.step_count)
-    steps, ok, ke = settle(sim, KE_SETTLED, chunk=1000, max_steps=max_steps, checkpoint_path=ckpt, progress=show)
-    bar.close(max(0.0, math.log10(1e-2 / max(ke, 1e-30))), sim.step_count)
+        done[0] = _decades(ke)
+        bar.update(done[0], s.step_count)
+    with deferred_stop() as stop:
+        kept = Checkpoints(scene, ckpt, sim, seed, stop, wall_before=before, t0=t0,
+                           before_line=lambda s: bar.close(done[0], s.step_count))
+        steps, ok, ke = settle(sim, KE_SETTLED, chunk=1000, max_steps=max_steps, progress=show, between=kept)
+        kept.stop_if_signalled(sim)     # a signal in the last steps
+    bar.close(_decades(ke), sim.step_count)
     h, phi, window = measure(scene, sim)
-    bed = SettledBed(sim.n, sim.step_count, sim.time, time.perf_counter() - t0, ok, ke, h, phi, window)
-    save_checkpoint(out_dir / "settled.npz", sim)
+    part = time.perf_counter() - t0
+    bed = SettledBed(sim.n, sim.step_count, sim.time, kept.wall_s(), ok, ke, h, phi, window, part, from_step)
+    save_checkpoint(out_dir / BED, sim)
     write_snapshot(out_dir / "particles.vtu", sim)
-    atomic.write_json(out_dir / "settle.json", {"scene": scene.name, **bed.report()})
+    atomic.write_json(out_dir / REPORT, {"scene": scene.name, "seed": seed, "bed_fingerprint": kept.fingerprint,
+                                         **bed.report()})
+    ckpt.unlink(missing_ok=True)
     return bed
 
 

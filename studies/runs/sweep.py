@@ -11,7 +11,7 @@ finished result whose stored scene differs from the one the sweep would run (ano
 edited scene file) is refused, naming the first differing key, rather than silently kept.
 
 One settled bed for the CFD-DEM runs: when no run varies a key that shapes the settled DEM bed
-(``BED_KEYS``: geometry, particles, walls, effects, the DEM step), the bed is settled once into DIR/settle
+(studies.runs.bed_keys ``BED_KEYS``: geometry, particles, walls, effects, the DEM step), the bed is settled once into DIR/settle
 (``spoutbed settle``, with ``--resume`` when its checkpoint is there) and every CFD-DEM run starts
 from it (``--settled``), instead of each settling the same bed again; a sweep over such keys lets
 each run settle its own. Should the shared settle fail, each run settles its own. DIR/settle/bed-scene.json
@@ -54,13 +54,12 @@ from ..outputs import atomic, runs, tables
 from ..driver.signals import Interrupted, deferred_stop
 from ..errors import SceneError
 from ..outputs.results import read_result, write_netcdf
+from .bed_keys import shapes_bed
 from ..scene.scene import SECTIONS, load_scene
 from ..scene.scene_text import resolved_toml
 from ..scene.schema import describe
 
 INDEX, COMBINED, LOGS, SETTLE = "sweep.csv", "sweep.nc", "logs", "settle"
-# scene keys (or key prefixes) on which the settled DEM bed depends (studies.runs.dem_bed)
-BED_KEYS = ("geometry.", "particles.", "walls.", "effects.", "numerics.dt_dem")
 BED_SCENE = "bed-scene.json"   # in DIR/settle: the bed keys of the scene the shared bed was settled for
 
 
@@ -207,11 +206,6 @@ def _read_cost(job):
     if cost.get("total_wall_s") is not None:
         cost.update(wall_s=cost["total_wall_s"], wall_s_per_simulated_s=cost.get("total_wall_s_per_simulated_s"))
     return cost
-
-
-def shapes_bed(key):
-    """Whether scene key 'section.key' shapes the settled DEM bed (BED_KEYS)."""
-    return any(key == k or (k.endswith(".") and key.startswith(k)) for k in BED_KEYS)
 
 
 def shared_bed(todo, scene, overrides, out, runner, log):
