@@ -125,6 +125,9 @@ class GranularHooke:
     k_n, k_t: N/m. gamma_n, gamma_t: kg/s (absolute), or 1/s when damping_per_unit_mass is True, in
     which case they are multiplied by the effective mass m12 (the LIGGGHTS hooke/stiffness default).
     The tangential part is used only when a friction law is on. *_wall: particle-wall values.
+    damping_calibration: "discrete" (default) scales gamma_n so that the velocity-Verlet collision of
+    the median pair at the configuration's dt has the restitution of the constants' continuous
+    collision (dem/contact_laws/hooke.py); "continuous" packs the constants as given.
     """
     k_n: float
     k_t: float
@@ -135,6 +138,7 @@ class GranularHooke:
     gamma_n_wall: Optional[float] = None
     gamma_t_wall: Optional[float] = None
     damping_per_unit_mass: bool = False
+    damping_calibration: str = "discrete"
 
     def __post_init__(self):
         for name in ("k_n", "k_t", "gamma_n", "gamma_t"):
@@ -142,6 +146,8 @@ class GranularHooke:
                 object.__setattr__(self, name + "_wall", getattr(self, name))
         _positive(self, "k_n", "k_n_wall", "k_t", "k_t_wall")
         _non_negative(self, "gamma_n", "gamma_t", "gamma_n_wall", "gamma_t_wall")
+        if self.damping_calibration not in ("discrete", "continuous"):
+            _fail(self, "damping_calibration", "must be 'discrete' or 'continuous'", self.damping_calibration)
 
 
 @dataclass(frozen=True)
@@ -155,9 +161,13 @@ class HertzMindlin:
     Damping has the Tsuji et al. (1992, Powder Technol. 71:239) form eta_n = c sqrt(m* S_n), with
     S_n = 2 E* sqrt(R* delta) (as in LIGGGHTS' hertz model, where c = -2 sqrt(5/6) ln e /
     sqrt(ln^2 e + pi^2)). Because that c reproduces e only approximately for the nonlinear spring,
-    ``damping_calibration="exact"`` (default) instead takes c from the dimensionless Hertz-Tsuji
-    collision (restitution is independent of impact speed for this form), solved once by bisection;
-    ``"liggghts"`` keeps the LIGGGHTS expression. The tangential dashpot uses the same c with S_t.
+    ``damping_calibration="exact"`` takes c from the continuous dimensionless Hertz-Tsuji collision
+    (its restitution is independent of impact speed), solved once by bisection; ``"discrete"``
+    (default) from the velocity-Verlet collision at the configuration's dt and the impact speed
+    ``impact_speed`` (m/s; None: sqrt(2 |g| d) of the median diameter d, a fall through one
+    diameter), whose restitution depends on the speed through the contact time
+    (dem/contact_laws/hertz_mindlin.py); ``"liggghts"`` keeps the LIGGGHTS expression. The
+    tangential dashpot uses the same c with S_t.
 
     youngs_modulus E: Pa, poisson nu: -, restitution e: -. The *_wall values are the wall
     material's E and nu and the particle-wall restitution.
@@ -168,7 +178,8 @@ class HertzMindlin:
     youngs_modulus_wall: Optional[float] = None
     poisson_wall: Optional[float] = None
     restitution_wall: Optional[float] = None
-    damping_calibration: str = "exact"
+    damping_calibration: str = "discrete"
+    impact_speed: Optional[float] = None
 
     def __post_init__(self):
         for name in ("youngs_modulus", "poisson", "restitution"):
@@ -177,8 +188,10 @@ class HertzMindlin:
         _positive(self, "youngs_modulus", "youngs_modulus_wall")
         _poisson(self, "poisson", "poisson_wall")
         _restitution(self, "restitution", "restitution_wall")
-        if self.damping_calibration not in ("exact", "liggghts"):
-            _fail(self, "damping_calibration", "must be 'exact' or 'liggghts'", self.damping_calibration)
+        if self.damping_calibration not in ("discrete", "exact", "liggghts"):
+            _fail(self, "damping_calibration", "must be 'discrete', 'exact' or 'liggghts'", self.damping_calibration)
+        if self.impact_speed is not None:
+            _positive(self, "impact_speed")
 
     def effective_moduli(self, wall: bool = False) -> tuple[float, float]:
         """(E*, G*) in Pa for a particle-particle (same material) or particle-wall pair."""

@@ -22,11 +22,12 @@ from meshes.verification_record import record
 from dem.walls import plane
 
 
-def _law(law: str, stiffness, restitution, youngs_modulus, poisson):
+def _law(law: str, stiffness, restitution, youngs_modulus, poisson, speed):
     if law == "linear":
         return LinearSpringDashpot(stiffness=stiffness, restitution=restitution)
     if law == "hertz":
-        return HertzMindlin(youngs_modulus=youngs_modulus, poisson=poisson, restitution=restitution)
+        return HertzMindlin(youngs_modulus=youngs_modulus, poisson=poisson, restitution=restitution,
+                            impact_speed=speed)
     raise ValueError(f"law must be 'linear' or 'hertz' (got {law!r})")
 
 
@@ -39,7 +40,7 @@ def binary_collision(law="linear", diameter=2e-3, density=2380.0, stiffness=1000
     """Head-on collision of two equal spheres, each approaching at speed/2, no gravity.
     Returns (restitution measured, contact duration measured (s), m*, R*, kinetic energy before, after)."""
     r = 0.5 * diameter
-    contact = _law(law, stiffness, restitution, youngs_modulus, poisson)
+    contact = _law(law, stiffness, restitution, youngs_modulus, poisson, speed)
     m = density * 4.0 / 3.0 * math.pi * r ** 3
     m_star, r_star = m / 2.0, r / 2.0
     tc = _contact_time_estimate(contact, m_star, r_star, speed)
@@ -93,7 +94,7 @@ def hertz_contact_duration(diameter=2e-3, density=2380.0, youngs_modulus=2e8, po
     e, dur, m_star, r_star, *_ = binary_collision("hertz", diameter, density, restitution=1.0,
                                                   youngs_modulus=youngs_modulus, poisson=poisson, speed=speed,
                                                   steps_per_contact=steps_per_contact)
-    e_star, _ = _law("hertz", 0, 1.0, youngs_modulus, poisson).effective_moduli()
+    e_star, _ = _law("hertz", 0, 1.0, youngs_modulus, poisson, speed).effective_moduli()
     return [record("hertz_contact_duration", dur, hertz_contact_time(m_star, r_star, e_star, speed), "s",
                    "undamped Hertz collision; analytic duration", tolerance=0.02)]
 
@@ -112,7 +113,7 @@ def rolling_five_sevenths(diameter=2e-3, density=2380.0, stiffness=1000.0, resti
     """A sphere launched sliding (v0, no spin) on a plane with Coulomb friction ends rolling at
     5/7 v0 (angular momentum about the contact point is conserved; Goldstein). Gravity -z."""
     r = 0.5 * diameter
-    contact = _law(law, stiffness, restitution, youngs_modulus, poisson)
+    contact = _law(law, stiffness, restitution, youngs_modulus, poisson, speed)
     m = density * 4.0 / 3.0 * math.pi * r ** 3
     law = law_module(contact)
     tc = law.contact_time(contact, m, r, 0.1, wall=True)
@@ -139,6 +140,7 @@ CASES = {
     "chung_ooi": chung_ooi.benchmark_set,
     "chung_ooi_elastic_normal": chung_ooi.elastic_normal,
     "chung_ooi_damped_normal": chung_ooi.damped_normal,
+    "chung_ooi_hertz_speed_range": chung_ooi.hertz_speed_range,
     "chung_ooi_oblique_wall": chung_ooi.oblique_wall_angles,
     "chung_ooi_spinning_wall": chung_ooi.spinning_wall,
     "chung_ooi_oblique_spheres": chung_ooi.oblique_spheres,

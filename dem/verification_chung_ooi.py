@@ -157,43 +157,75 @@ def elastic_normal(law="hertz", material="glass", radius=0.010, radius_2=None, d
     return recs
 
 
-def _restitution_law(law, restitution, material, m_star, stiffness):
+def _restitution_law(law, restitution, material, m_star, stiffness, speed, calibration=None):
     """The contact law of the damped impact and the restitution it promises, the latter computed from
-    the law's constants (Hooke: the damped oscillator of its gamma_n; the others: the given e)."""
+    the law's constants (Hooke: the damped oscillator of its gamma_n; the others: the given e).
+    Hertz is calibrated at the impact's own speed; calibration: the law's damping_calibration (None:
+    its default)."""
     e_mod, nu, _ = MATERIALS[material]
+    how = {} if calibration is None else {"damping_calibration": calibration}
     if law == "hertz":
-        return HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=restitution), restitution
+        return HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=restitution, impact_speed=speed,
+                            **how), restitution
     if law == "linear":
-        return LinearSpringDashpot(stiffness=stiffness, restitution=restitution), restitution
+        return LinearSpringDashpot(stiffness=stiffness, restitution=restitution, **how), restitution
     if law == "hooke":
         ln = math.log(restitution)
         gamma = -2.0 * ln * math.sqrt(m_star * stiffness) / math.sqrt(math.pi ** 2 + ln ** 2)
-        law_ = GranularHooke(k_n=stiffness, k_t=2.0 / 7.0 * stiffness, gamma_n=gamma, gamma_t=0.0)
+        law_ = GranularHooke(k_n=stiffness, k_t=2.0 / 7.0 * stiffness, gamma_n=gamma, gamma_t=0.0, **how)
         return law_, damped_restitution(gamma, m_star, stiffness)
     raise ValueError(f"law must be 'linear', 'hooke' or 'hertz' (got {law!r})")
 
 
+def _phase_restitutions(contact, radius, rho, speed, dt, phases):
+    """Restitution of the equal-sphere impact at each of ``phases`` entry phases (k + 1/2)/phases."""
+    return [impact(contact, [radius, radius], rho, speed, dt, phase=(k + 0.5) / phases)["v_n_after"] / speed
+            for k in range(phases)]
+
+
 def damped_normal(law="linear", restitution=0.9, material="aluminium_oxide", radius=0.0025, speed=3.9,
-                  stiffness=1e7, steps_per_contact=9, phases=64):
+                  stiffness=1e7, steps_per_contact=9, phases=64, calibration=None):
     """Chung & Ooi Test 3: normal impact of two equal spheres with damping; the restitution, averaged
     over ``phases`` entry phases (the first overlap at (k + 1/2)/phases of a step's travel), against the
     target e (1 %); the smallest and largest single impact are reported beside it with the same 1 %.
-    steps_per_contact: of the undamped contact (9 and 20 in the shipped scenes)."""
+    steps_per_contact: of the undamped contact (9 and 20 in the shipped scenes). calibration: the law's
+    damping_calibration (None: its default; Hertz calibrated at ``speed``)."""
     _, _, rho = MATERIALS[material]
     m_star, r_star = _pair([radius, radius], rho, False)
-    contact, target = _restitution_law(law, restitution, material, m_star, stiffness)
+    contact, target = _restitution_law(law, restitution, material, m_star, stiffness, speed, calibration)
     if law == "hertz":
         e_star = hertz_modulus(contact.youngs_modulus, contact.poisson, contact.youngs_modulus, contact.poisson)
         t_c = hertz_impact(m_star, r_star, e_star, speed)[0]
     else:
         t_c = linear_impact(m_star, stiffness, speed)[0]
-    dt = t_c / steps_per_contact
-    e = [impact(contact, [radius, radius], rho, speed, dt, phase=(k + 0.5) / phases)["v_n_after"] / speed
-         for k in range(phases)]
-    tag = f"{law} e={restitution:g} at {steps_per_contact:g} steps/contact"
+    e = _phase_restitutions(contact, radius, rho, speed, t_c / steps_per_contact, phases)
+    tag = f"{law}{f' ({calibration})' if calibration else ''} e={restitution:g} at {steps_per_contact:g} steps/contact"
     return [record(f"{tag}: mean restitution", np.mean(e), target, "-", tolerance=0.01),
             record(f"{tag}: smallest single", min(e), target, "-", tolerance=0.01),
             record(f"{tag}: largest single", max(e), target, "-", tolerance=0.01)]
+
+
+def hertz_speed_range(restitutions=(0.3, 0.9), material="aluminium_oxide", radius=0.0025, speed=3.9,
+                      steps_per_contact=18, factors=(0.1, 0.316, 1.0, 3.16, 10.0), phases=64):
+    """Test 3 for Hertz away from the calibration speed: the time step is t_c(speed)/steps_per_contact
+    and the damping calibrated at ``speed`` (discrete) or on the continuous collision (exact); the
+    impacts come at factor x speed, where the step per contact is steps_per_contact factor^(1/5).
+    Mean restitution over entry phases against e (1 %)."""
+    _, _, rho = MATERIALS[material]
+    m_star, r_star = _pair([radius, radius], rho, False)
+    e_mod, nu, _ = MATERIALS[material]
+    dt = hertz_impact(m_star, r_star, hertz_modulus(e_mod, nu, e_mod, nu), speed)[0] / steps_per_contact
+    recs = []
+    for e in restitutions:
+        for calibration in ("discrete", "exact"):
+            law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=e, impact_speed=speed,
+                               damping_calibration=calibration)
+            for f in factors:
+                got = np.mean(_phase_restitutions(law, radius, rho, f * speed, dt, phases))
+                tag = (f"hertz ({calibration}) e={e:g} at {f * speed:.3g} m/s ({steps_per_contact * f ** 0.2:.3g} "
+                       f"steps/contact; dt of {steps_per_contact:g} at {speed:g} m/s)")
+                recs.append(record(f"{tag}: mean restitution", got, e, "-", tolerance=0.01))
+    return recs
 
 
 # ----------------------------------------------------------------------------- oblique impacts

@@ -9,9 +9,15 @@ Damping (Tsuji et al. 1992, Powder Technol. 71:239; LIGGGHTS hertz): gamma_n = c
 S_n = 2 E* sqrt(R* delta), gamma_t = c sqrt(m* S_t), S_t = 8 G* sqrt(R* delta).
 
 Packing (p[0:5] of the pp/pw vector): E*, G*, c, 0, 0, with the particle-particle or particle-wall
-moduli and c from the restitution e: by default ("exact") the c whose dimensionless Hertz-Tsuji
-collision has restitution e (exact_damping_coefficient), or LIGGGHTS' c = -2 sqrt(5/6) ln e /
-sqrt(ln^2 e + pi^2) ("liggghts").
+moduli and c from the restitution e: "exact", the c whose continuous dimensionless Hertz-Tsuji
+collision has restitution e (exact_damping_coefficient); by default ("discrete"), the c whose
+velocity-Verlet collision at the configuration's dt has the mean restitution e over entry phases
+(dem/damping_calibration.py, exponent 3/2, g = c sqrt(3/2)), for the median pair
+(dem.contact_laws.pairs.median_pair) at the reference impact speed (discrete_damping_coefficient);
+or LIGGGHTS' c = -2 sqrt(5/6) ln e / sqrt(ln^2 e + pi^2) ("liggghts"). The step in contact-time
+units grows as v^(1/5), so the discrete calibration is exact at the reference speed only: at 18
+steps per contact (e = 0.3) the mean restitution of impacts 10 times slower or faster than the
+reference is within about 1 % (docs/verification.md, dem.chung_ooi_hertz_speed_range).
 
 Critical time: the Rayleigh time T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766) of the smallest
 particle (Li et al. 2005, the usual choice for Hertzian DEM); dt accepted up to MAX_DT_FRACTION of it.
@@ -27,6 +33,8 @@ import numpy as np
 from numba import njit
 
 from dem._jit import FASTMATH
+from dem.contact_laws.pairs import median_pair
+from dem.damping_calibration import HERTZ, calibrated_damping_factor, hertz_step
 from dem.params import DEMConfig, HertzMindlin
 
 PARAMS = HertzMindlin
@@ -127,12 +135,44 @@ def rayleigh_time(radius: float, density: float, youngs: float, poisson: float) 
     return math.pi * radius * math.sqrt(density / g) / (0.1631 * poisson + 0.8766)
 
 
+def reference_speed(law: HertzMindlin, config: DEMConfig) -> float:
+    """The impact speed the discrete damping is calibrated at: law.impact_speed, or sqrt(2 |g| d) of
+    the median diameter d (a fall through one diameter), m/s. Without gravity it must be given."""
+    if law.impact_speed is not None:
+        return law.impact_speed
+    g = math.sqrt(sum(c * c for c in config.gravity))
+    if g == 0.0:
+        raise ValueError("HertzMindlin.impact_speed must be given (m/s) for damping_calibration 'discrete' "
+                         "without gravity")
+    return math.sqrt(4.0 * g * float(np.median(config.radii)))
+
+
+def discrete_damping_coefficient(e: float, e_star: float, wall: bool, config: DEMConfig, speed: float) -> float:
+    """The c whose velocity-Verlet Hertz-Tsuji collision (m* x'' = -k x^(3/2) - c sqrt(m* S_n) x',
+    k = 4/3 E* sqrt(R*)) of the median pair at config.dt and impact speed ``speed`` has mean restitution
+    e: g = c sqrt(3/2) of dem/damping_calibration.py at h = dt (k^2 v/m*^2)^(1/5)."""
+    m_star, r_star = median_pair(config, wall)
+    k = 4.0 / 3.0 * e_star * math.sqrt(r_star)
+    root = math.sqrt(1.5)
+    h = hertz_step(config.dt, k, m_star, speed)
+    return calibrated_damping_factor(e, h, exact_damping_coefficient(e) * root, HERTZ) / root
+
+
+def damping_coefficient(law: HertzMindlin, wall: bool, config: DEMConfig) -> float:
+    """c of gamma_n = c sqrt(m* S_n) by law.damping_calibration (module docstring)."""
+    e = law.restitution_wall if wall else law.restitution
+    if law.damping_calibration == "liggghts":
+        return liggghts_damping_coefficient(e)
+    if law.damping_calibration == "exact" or e >= 1.0:
+        return exact_damping_coefficient(e)
+    e_star, _ = law.effective_moduli(wall)
+    return discrete_damping_coefficient(e, e_star, wall, config, reference_speed(law, config))
+
+
 def pack(law: HertzMindlin, wall: bool, config: DEMConfig) -> list:
     """p[0:5] = E*, G*, c, 0, 0 of the particle-particle (wall False) or particle-wall pair."""
     e_star, g_star = law.effective_moduli(wall)
-    e = law.restitution_wall if wall else law.restitution
-    c = exact_damping_coefficient(e) if law.damping_calibration == "exact" else liggghts_damping_coefficient(e)
-    return [e_star, g_star, c, 0.0, 0.0]
+    return [e_star, g_star, damping_coefficient(law, wall, config), 0.0, 0.0]
 
 
 def critical_time(law: HertzMindlin, config: DEMConfig) -> float:

@@ -7,7 +7,14 @@ with the given constants k_n, k_t (N/m) and gamma_n, gamma_t (kg/s), or (damping
 gamma in 1/s multiplied by the effective mass m12 = m1 m2/(m1 + m2), the LIGGGHTS hooke/stiffness
 convention. The tangential pair (k_t, gamma_t) is used by the history friction only.
 
-Packing (p[0:5] of the pp/pw vector): k_n, k_t, gamma_n, gamma_t, per_mass (1.0 or 0.0).
+Packing (p[0:5] of the pp/pw vector): k_n, k_t, gamma_n, gamma_t, per_mass (1.0 or 0.0). The constants
+state a restitution: for the median pair (dem.contact_laws.pairs.median_pair) the oscillator has
+g = gamma_n m12^(per_mass)/sqrt(m12 k_n) of the linear law's gamma = g sqrt(m12 K), and its continuous
+collision the restitution eta = exp(-pi zeta/sqrt(1 - zeta^2)), zeta = g/2. With damping_calibration
+"continuous" gamma_n is packed as given; by default ("discrete") it is scaled by g_d/g, g_d the damping
+whose velocity-Verlet collision at the configuration's dt has that eta (the linear law's calibration,
+dem/damping_calibration.py), so a collision of the step taken keeps the restitution the constants
+promise. gamma_t is packed as given; an overdamped pair (zeta >= 1) or gamma_n = 0 is not rescaled.
 
 Critical time: the contact duration of the damped oscillator m12 x'' + gamma x' + k_n x = 0,
 t_c = pi/sqrt(k_n/m12 - (gamma/2 m12)^2) (pi sqrt(m12/k_n) when overdamped), of the lightest pair
@@ -21,7 +28,8 @@ import math
 from numba import njit
 
 from dem._jit import FASTMATH
-from dem.contact_laws.pairs import lightest_pair_mass
+from dem.contact_laws.linear import discrete_linear_damping, linear_restitution
+from dem.contact_laws.pairs import lightest_pair_mass, median_pair
 from dem.params import DEMConfig, GranularHooke
 
 PARAMS = GranularHooke
@@ -44,10 +52,25 @@ def normal_law(delta, vn, m_eff, r_eff, p):
     return hooke_normal(delta, vn, m_eff, p[0], p[1], p[2], p[3], p[4])
 
 
+def damping_scale(law: GranularHooke, wall: bool, config: DEMConfig) -> float:
+    """g_d/g (module docstring): the factor on gamma_n that gives the velocity-Verlet collision of the
+    median pair at config.dt the restitution of the constants' continuous collision; 1 when
+    damping_calibration is "continuous", gamma_n = 0 or the pair is overdamped."""
+    k, gamma = (law.k_n_wall, law.gamma_n_wall) if wall else (law.k_n, law.gamma_n)
+    m12, _ = median_pair(config, wall)
+    g = _gamma(law, gamma, m12) / math.sqrt(m12 * k)
+    eta = linear_restitution(g)
+    if law.damping_calibration == "continuous" or g == 0.0 or eta == 0.0:
+        return 1.0
+    return discrete_linear_damping(eta, k, wall, config) / g
+
+
 def pack(law: GranularHooke, wall: bool, config: DEMConfig) -> list:
-    """p[0:5] = k_n, k_t, gamma_n, gamma_t, per_mass of the particle-particle or particle-wall pair."""
+    """p[0:5] = k_n, k_t, gamma_n (times damping_scale), gamma_t, per_mass of the particle-particle or
+    particle-wall pair."""
     sfx = "_wall" if wall else ""
-    return [getattr(law, "k_n" + sfx), getattr(law, "k_t" + sfx), getattr(law, "gamma_n" + sfx),
+    return [getattr(law, "k_n" + sfx), getattr(law, "k_t" + sfx),
+            getattr(law, "gamma_n" + sfx) * damping_scale(law, wall, config),
             getattr(law, "gamma_t" + sfx), 1.0 if law.damping_per_unit_mass else 0.0]
 
 

@@ -24,12 +24,11 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from numba import njit
 
 from dem._jit import FASTMATH
-from dem.contact_laws.pairs import lightest_pair_mass
-from dem.damping_calibration import calibrated_damping_factor
+from dem.contact_laws.pairs import lightest_pair_mass, median_pair
+from dem.damping_calibration import calibrated_damping_factor, linear_step
 from dem.params import DEMConfig, LinearSpringDashpot
 
 PARAMS = LinearSpringDashpot
@@ -43,6 +42,13 @@ def linear_damping_factor(eta: float) -> float:
     = g sqrt(m12 K) with g = -2 ln(eta)/sqrt(pi^2 + ln^2 eta) (returned, dimensionless)."""
     ln = math.log(eta)
     return -2.0 * ln / math.sqrt(math.pi ** 2 + ln ** 2)
+
+
+def linear_restitution(g: float) -> float:
+    """The restitution of the continuous collision of damping g (the inverse of linear_damping_factor):
+    eta = exp(-pi zeta/sqrt(1 - zeta^2)), zeta = g/2; 0 when overdamped (zeta >= 1)."""
+    zeta = 0.5 * g
+    return math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta ** 2)) if zeta < 1.0 else 0.0
 
 
 @njit(cache=True, fastmath=FASTMATH, error_model="numpy")
@@ -59,23 +65,26 @@ def normal_law(delta, vn, m_eff, r_eff, p):
     return linear_normal(delta, vn, m_eff, p[0], p[1], p[2], p[3])
 
 
-def linear_damping(law: LinearSpringDashpot, wall: bool, dt: float, masses) -> float:
-    """g of gamma = g sqrt(m12 K): seed 001 Eq. 16, or (damping_calibration "discrete") the g whose
-    velocity-Verlet collision at this dt has restitution eta, for the pair of two particles of the
-    median mass m (m12 = m/2; wall: m12 = m)."""
+def discrete_linear_damping(eta: float, k: float, wall: bool, config: DEMConfig) -> float:
+    """The g whose velocity-Verlet collision at config.dt has restitution eta (mean over entry phases,
+    dem/damping_calibration.py), for the median pair (m12 = m/2 of the median mass m; wall: m12 = m)."""
+    m12, _ = median_pair(config, wall)
+    return calibrated_damping_factor(eta, linear_step(config.dt, k, m12), linear_damping_factor(eta))
+
+
+def linear_damping(law: LinearSpringDashpot, wall: bool, config: DEMConfig) -> float:
+    """g of gamma = g sqrt(m12 K): seed 001 Eq. 16, or (damping_calibration "discrete") the g of
+    discrete_linear_damping."""
     k, eta = (law.stiffness_wall, law.restitution_wall) if wall else (law.stiffness, law.restitution)
-    g = linear_damping_factor(eta)
     if law.damping_calibration == "continuous":
-        return g
-    m = float(np.median(masses))
-    m12 = m if wall else 0.5 * m
-    return calibrated_damping_factor(eta, dt * math.sqrt(k / m12), g)
+        return linear_damping_factor(eta)
+    return discrete_linear_damping(eta, k, wall, config)
 
 
 def pack(law: LinearSpringDashpot, wall: bool, config: DEMConfig) -> list:
     """p[0:5] = K, g, kt_ratio, gt_ratio, 0 of the particle-particle (wall False) or particle-wall pair."""
     k = law.stiffness_wall if wall else law.stiffness
-    g = linear_damping(law, wall, config.dt, config.masses())
+    g = linear_damping(law, wall, config)
     return [k, g, law.tangential_stiffness_ratio, law.tangential_damping_ratio, 0.0]
 
 

@@ -89,28 +89,55 @@ def test_continuous_damping_misses_e_at_nine_steps():
     assert _mean_restitution(law, m_star, k, 9) < 0.3 * 0.99
 
 
-@pytest.mark.parametrize("e", [0.5, 0.9])
-def test_hooke_restitution_of_its_constants(e):
-    """Granular Hooke with gamma_n chosen for e: e = exp(-pi zeta/sqrt(1 - zeta^2)),
-    zeta = gamma/(2 sqrt(m* k)), at 50 steps per contact (the law takes its constants as given)."""
-    k, m_star = 1e7, mass(0.0025, 4000.0) / 2
+def _hooke(e, m_star, k, calibration="discrete"):
+    """Granular Hooke with gamma_n chosen for e by the damped oscillator (seed 001 Eq. 16), and the e
+    its constants promise: e = exp(-pi zeta/sqrt(1 - zeta^2)), zeta = gamma/(2 sqrt(m* k))."""
     ln = math.log(e)
     gamma = -2 * ln * math.sqrt(m_star * k) / math.sqrt(math.pi ** 2 + ln ** 2)
     zeta = gamma / (2 * math.sqrt(m_star * k))
-    expect = math.exp(-math.pi * zeta / math.sqrt(1 - zeta ** 2))
-    law = GranularHooke(k_n=k, k_t=2 / 7 * k, gamma_n=gamma, gamma_t=0.0)
-    assert _mean_restitution(law, m_star, k, 50, phases=8) == pytest.approx(expect, rel=0.01)
+    law = GranularHooke(k_n=k, k_t=2 / 7 * k, gamma_n=gamma, gamma_t=0.0, damping_calibration=calibration)
+    return law, math.exp(-math.pi * zeta / math.sqrt(1 - zeta ** 2))
 
 
-@pytest.mark.parametrize("e", [0.5, 0.9])
-def test_hertz_restitution(e):
+@pytest.mark.parametrize("e", [0.3, 0.5, 0.7, 0.9, 0.95])
+def test_hooke_restitution_of_its_constants_at_nine_steps(e):
+    """Test 3 at 9 steps per undamped contact: gamma_n rescaled to the step keeps the constants' e
+    (mean over 64 entry phases) within 1 %."""
+    k, m_star = 1e7, mass(0.0025, 4000.0) / 2
+    law, expect = _hooke(e, m_star, k)
+    assert _mean_restitution(law, m_star, k, 9) == pytest.approx(expect, rel=0.01)
+
+
+def test_hooke_constants_as_given_miss_e_at_nine_steps():
+    """damping_calibration "continuous" (the constants as given): e = 0.3 comes out > 1 % low at 9 steps."""
+    k, m_star = 1e7, mass(0.0025, 4000.0) / 2
+    law, expect = _hooke(0.3, m_star, k, "continuous")
+    assert _mean_restitution(law, m_star, k, 9) < expect * 0.99
+
+
+def _hertz_mean_restitution(e, steps, calibration="discrete", phases=64):
+    """Test 3 for Hertz (aluminium oxide, R = 2.5 mm, 3.9 m/s): mean e over entry phases with dt the
+    Johnson contact time at 3.9 m/s over ``steps``; the damping calibrated at the impact's speed."""
     e_mod, nu, rho = AL_OXIDE
     r, v = 0.0025, 3.9
     m_star = mass(r, rho) / 2
     t_c = hertz_theory(m_star, r / 2, e_mod / (2 * (1 - nu ** 2)), v)[0]
-    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=e)
-    got = np.mean([impact(law, [r, r], rho, v, t_c / 100, phase=p)["v_n_after"] / v for p in (0.25, 0.75)])
-    assert got == pytest.approx(e, rel=0.01)
+    law = HertzMindlin(youngs_modulus=e_mod, poisson=nu, restitution=e, impact_speed=v,
+                       damping_calibration=calibration)
+    return np.mean([impact(law, [r, r], rho, v, t_c / steps, phase=(i + 0.5) / phases)["v_n_after"] / v
+                    for i in range(phases)])
+
+
+@pytest.mark.parametrize("e", [0.3, 0.5, 0.7, 0.9, 0.95])
+def test_hertz_restitution_at_eighteen_steps(e):
+    """Test 3 at 18 steps per contact (twice the linear law's 9, below the Rayleigh-time bound): the
+    Tsuji damping calibrated to the velocity-Verlet collision gives e within 1 %."""
+    assert _hertz_mean_restitution(e, 18) == pytest.approx(e, rel=0.01)
+
+
+def test_hertz_continuous_calibration_misses_e_at_eighteen_steps():
+    """damping_calibration "exact" (the continuous collision): e = 0.3 comes out > 1 % low at 18 steps."""
+    assert _hertz_mean_restitution(0.3, 18, "exact") < 0.3 * 0.99
 
 
 def _oblique(angle, steps, mu=0.092):
