@@ -37,6 +37,18 @@ def build_parser():
     p.add_argument("--resume", action="store_true", help="continue from DIR/checkpoint (finished runs are kept)")
     p.add_argument("--settled", metavar="FILE", help="dem: start from this settled bed (settled.npz of "
                    "`spoutbed settle`) instead of settling one into DIR/settle")
+    p = sub.add_parser("spouting", help="the pressure drop against the gas velocity, rising and falling (the "
+                       "hysteresis of a spouted bed): minimum spouting velocity, peak pressure drop, Mathur-Gishler")
+    _scene_args(p, out=True)
+    p.add_argument("--model", choices=["tfm", "dem"], required=True)
+    p.add_argument("--levels", required=True, metavar="F1,F2,...", help="fractions of operating.inlet_velocity "
+                   "held in turn, up and back down, e.g. 0.1,0.15,0.2,0.3,0.4")
+    p.add_argument("--hold", type=float, default=0.5, metavar="S", help="seconds each level is held (default "
+                   "0.5; its second half is averaged)")
+    p.add_argument("--ramp", type=float, default=0.05, metavar="S", help="seconds of the ramp between levels "
+                   "(default 0.05)")
+    p.add_argument("--resume", action="store_true", help="continue the run in DIR from its checkpoint")
+    p.add_argument("--settled", metavar="FILE", help="dem: start from this settled bed")
     p = sub.add_parser("settle", help="insert and settle the scene's DEM bed; report bed height and packing")
     _scene_args(p, out=True)
     p.add_argument("--seed", type=int, default=0, help="seed of the random insertion")

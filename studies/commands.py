@@ -43,6 +43,17 @@ def cmd_run(args):
             print(line)
 
 
+def cmd_spouting(args):
+    """`spoutbed spouting SCENE --model M --out DIR --levels ...`: one staircase run through the run
+    driver, then its pressure-drop curve (studies/report/spouting.py)."""
+    from .report.spouting import analyse, parse_levels, spouting_overrides
+    extra = spouting_overrides(parse_levels(args.levels), args.hold, args.ramp)
+    args.overrides = list(args.overrides) + extra
+    cmd_run(args)
+    for line in analyse(pathlib.Path(args.out)):
+        print(line)
+
+
 def _mpi_rank():
     """This process's rank under mpirun (0 when serial)."""
     from mpi4py import MPI

@@ -1,4 +1,5 @@
-"""Minimum fluidisation, written once for both models' verification cases (pure numpy).
+"""Minimum fluidisation and minimum spouting, written once for both models' verification cases
+(pure numpy).
 
 A bed of spheres of diameter d and density rho_s in a gas (rho_g, mu_g) starts to fluidise at the
 superficial velocity U_mf where the gas pressure drop through the fixed bed equals the bed's
@@ -13,7 +14,12 @@ buoyant weight per unit area. Here:
   constants stand for 1/(phi e_mf^3) = 14 and (1 - e_mf)/(phi^2 e_mf^3) = 11);
 - ``fluidisation_fit``: U_mf measured from pressure drops against U, the intersection of the
   fixed-bed branch dp = a U + b U^2 (Ergun's form, least squares through the origin) with the
-  plateau (the mean of the points above), the split between the two chosen by least squares.
+  plateau (the mean of the points above), the split between the two chosen by least squares;
+- ``mathur_gishler_minimum_spouting``: U_ms of Mathur & Gishler (1955),
+  U_ms = (d/D_c) (D_i/D_c)^(1/3) sqrt(2 g H (rho_s - rho_g)/rho_g), for a bed of depth H in a column
+  of diameter D_c spouted through an orifice of diameter D_i (conical-cylindrical beds, D_c up to
+  about 0.6 m; Mathur & Epstein 1974, Eq. 4.1). A slot bed takes its widths for the diameters, an
+  extension of the correlation's range, not a result of it.
 """
 from __future__ import annotations
 
@@ -47,6 +53,13 @@ def wen_yu_minimum_fluidisation(d, rho_s, rho_g, mu_g, g=9.81):
     ar = archimedes_number(d, rho_s, rho_g, mu_g, g)
     re = WEN_YU_C2 * ar / (math.sqrt(WEN_YU_C1 ** 2 + WEN_YU_C2 * ar) + WEN_YU_C1)   # the same, no cancellation
     return re * mu_g / (rho_g * d)
+
+
+def mathur_gishler_minimum_spouting(d, column_diameter, orifice_diameter, bed_depth, rho_s, rho_g, g=9.81):
+    """U_ms (m/s, superficial over the column) of Mathur & Gishler (1955):
+    U_ms = (d/D_c) (D_i/D_c)^(1/3) sqrt(2 g H (rho_s - rho_g)/rho_g)."""
+    return ((d / column_diameter) * (orifice_diameter / column_diameter) ** (1.0 / 3.0)
+            * math.sqrt(2.0 * g * bed_depth * (rho_s - rho_g) / rho_g))
 
 
 def buoyant_bed_weight(solids_volume_per_area, rho_s, rho_g, g=9.81):

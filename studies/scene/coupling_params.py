@@ -55,6 +55,7 @@ def coupling_params(scene) -> CouplingParams:
     model = gas_model(effects)
     gas = GasParams(rho_g=scene.gas.density, mu_g=scene.gas.viscosity, model=model,
                     inlet_velocity=scene.operating.inlet_velocity, ramp_time=scene.operating.ramp_time,
+                    inlet_schedule=tuple(tuple(p) for p in scene.operating.inlet_schedule),
                     wall=scene.walls.gas, depth=g.depth, gravity=GRAVITY, dt=scene.numerics.dt_gas,
                     degree=2 if scene.numerics.gas_element == "P2-P1" else 1)
     forces = InterphaseFlags.for_model(model, saffman="lift-saffman" in effects, magnus="magnus" in effects,

@@ -70,6 +70,20 @@ def declared(data):
     return Declared(parameter_fields.rule_text(data), tuple(data))
 
 
+@dataclass(frozen=True)
+class InletSchedule(Rule):
+    """Points [time s, fraction -] of the inlet velocity (coupling.boundary.inlet_schedule)."""
+
+    def holds(self, value):
+        from coupling.boundary.inlet_schedule import check_schedule
+        return not value or check_schedule(value) == ""
+
+
+def inlet_schedule():
+    return InletSchedule("must be empty or at least two points [time, fraction], the first at time 0, times "
+                         "strictly increasing, fractions >= 0")
+
+
 def positive():
     return Greater("must be > 0", 0.0)
 

@@ -92,6 +92,11 @@ class Operating:
                                 "flux per inlet area, whatever the particles resting on the inlet)",
                                 rule=r.positive())
     ramp_time: float = key(0.0, unit="s", doc="linear ramp of the inlet velocity from 0", rule=r.non_negative())
+    inlet_schedule: list[list[float]] = key([], unit="[s, -]", doc="the inlet velocity in time as points [time, "
+                                            "fraction of inlet_velocity] joined linearly, the last held (e.g. a "
+                                            "staircase up and down for the pressure-drop curve of `spoutbed "
+                                            "spouting`); empty: constant after ramp_time",
+                                            rule=r.inlet_schedule())
     outlet_pressure: float = key(0.0, unit="Pa", doc="gauge pressure at the outlet")
 
 

@@ -40,6 +40,9 @@ def _check_bed(scene):
 
 def _check_numerics(scene, models):
     n = scene.numerics
+    if scene.operating.inlet_schedule and scene.operating.ramp_time > 0:
+        raise SceneError("operating.inlet_schedule", "must not be combined with operating.ramp_time > 0 (the "
+                         "schedule gives the inlet velocity from time 0)", scene.operating.inlet_schedule)
     if "dem" in models and n.mesh_ratio < 1.0:
         raise SceneError("numerics.mesh_ratio", "must be >= 1 for model 'dem' (cells at least one particle)",
                          n.mesh_ratio)

@@ -218,7 +218,8 @@ def tfm_params(scene) -> tp.TFMParams:
     particles = _built(lambda: tp.Particles(d=p.diameter, rho_s=p.density, e_ss=p.restitution,
                                             alpha_max=p.packing_limit))
     gas = _built(lambda: tp.Gas(rho_g=g.density, mu_g=g.viscosity))
-    inlet = _built(lambda: tp.Inlet(velocity=op.inlet_velocity, ramp_time=op.ramp_time))
+    inlet = _built(lambda: tp.Inlet(velocity=op.inlet_velocity, ramp_time=op.ramp_time,
+                                     schedule=tuple(tuple(p) for p in op.inlet_schedule)))
     dt = tfm_dt(scene)
     time = _built(lambda: tp.TimeStepping(dt=dt, t_end=n.end_time, dt_min=DT_MIN_FRACTION * dt,
                                           cfl_max=n.tfm_cfl))
