@@ -7,7 +7,8 @@ each snapshot (its number, simulated time and files), and per kind of file:
 - XDMF (the fields of the TFM, the gas of CFD-DEM): one XDMF file DIR/snapshots/STEM.xdmf holds
   every snapshot as one temporal collection (a Uniform grid per step with its mesh, <Time> and every
   field as an <Attribute>, the layout meshio.xdmf.TimeSeriesReader and ParaView's XDMF readers
-  read). Its data stay in the steps' own HDF5 files (NNNN/STEM.h5, written by dolfinx through
+  read; each HDF5 dataset's number type and precision declared, so that ParaView reads the doubles
+  as doubles). Its data stay in the steps' own HDF5 files (NNNN/STEM.h5, written by dolfinx through
   meshes.export.write_fields_xdmf): the series is XML pointing at them, built anew from the steps
   the index lists, so nothing is appended to a file in place.
 
@@ -89,13 +90,32 @@ def xdmf_series(root: pathlib.Path, name: str, steps, parsed=None) -> str:
 
 def _one_step(path: pathlib.Path, parsed: dict):
     """([Topology, Geometry], [Attribute of each field]) of a one-step XDMF file of dolfinx (a
-    Uniform mesh grid, then one temporal collection per function), copied."""
+    Uniform mesh grid, then one temporal collection per function), copied, with the type of each
+    HDF5 dataset declared (read once per file)."""
     key = (str(path), path.stat().st_mtime_ns)
     if key not in parsed:
         parsed[key] = ET.parse(path).getroot().find("Domain")
+        _declare_precision(path.parent, parsed[key])
     domain = parsed[key]
     mesh = next(g for g in domain.findall("Grid") if g.get("GridType") == "Uniform")
     parts = [copy.deepcopy(mesh.find(tag)) for tag in ("Topology", "Geometry")]
     attributes = [copy.deepcopy(g.findall("Grid")[-1].find("Attribute"))
                   for g in domain.findall("Grid") if g.get("GridType") == "Collection"]
     return parts, attributes
+
+
+def _declare_precision(folder: pathlib.Path, element):
+    """Declare on every HDF DataItem under ``element`` the number type and precision (bytes per
+    number) of its HDF5 dataset. dolfinx writes doubles without saying so, and an XDMF reader must
+    then take the XDMF model's defaults, NumberType Float of Precision 4 (xdmf.org, "XDMF Model and
+    Format": DataItem): ParaView's readers would turn the fields into single precision (7 digits;
+    its Xdmf3 readers keep that unless both attributes are given), while meshio reads the doubles."""
+    import h5py
+    kinds = {"f": "Float", "i": "Int", "u": "UInt"}
+    for item in element.iter("DataItem"):
+        if item.get("Format") == "HDF":
+            file, _, dataset = item.text.strip().partition(":")
+            with h5py.File(folder / file, "r") as h5:
+                dtype = h5[dataset].dtype
+            item.set("NumberType", kinds[dtype.kind])
+            item.set("Precision", str(dtype.itemsize))
