@@ -205,11 +205,11 @@ def damped_normal(law="linear", restitution=0.9, material="aluminium_oxide", rad
             record(f"{tag}: largest single", max(e), target, "-", tolerance=0.01)]
 
 
-def hertz_speed_range(restitutions=(0.3, 0.9), material="aluminium_oxide", radius=0.0025, speed=3.9,
+def hertz_speed_range(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), material="aluminium_oxide", radius=0.0025, speed=3.9,
                       steps_per_contact=18, factors=(0.1, 0.316, 1.0, 3.16, 10.0), phases=64):
     """Test 3 for Hertz away from the calibration speed: the time step is t_c(speed)/steps_per_contact
     and the damping calibrated at ``speed`` (discrete) or on the continuous collision (exact); the
-    impacts come at factor x speed, where the step per contact is steps_per_contact factor^(1/5).
+    impacts come at factor x speed, where the steps per contact are steps_per_contact factor^(-1/5).
     Mean restitution over entry phases against e (1 %)."""
     _, _, rho = MATERIALS[material]
     m_star, r_star = _pair([radius, radius], rho, False)
@@ -222,7 +222,7 @@ def hertz_speed_range(restitutions=(0.3, 0.9), material="aluminium_oxide", radiu
                                damping_calibration=calibration)
             for f in factors:
                 got = np.mean(_phase_restitutions(law, radius, rho, f * speed, dt, phases))
-                tag = (f"hertz ({calibration}) e={e:g} at {f * speed:.3g} m/s ({steps_per_contact * f ** 0.2:.3g} "
+                tag = (f"hertz ({calibration}) e={e:g} at {f * speed:.3g} m/s ({steps_per_contact * f ** -0.2:.3g} "
                        f"steps/contact; dt of {steps_per_contact:g} at {speed:g} m/s)")
                 recs.append(record(f"{tag}: mean restitution", got, e, "-", tolerance=0.01))
     return recs
@@ -396,7 +396,8 @@ def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
     """Chung & Ooi (2011) Tests 1-4 and two differently sized spheres of different density, for the
     laws that apply: elastic normal impacts (Hertz: glass, limestone, aluminium and magnesium alloy;
     linear), damped normal impacts at ``steps`` steps per contact (linear, Hooke; Hertz at twice
-    as many, below its Rayleigh-time bound), oblique and spinning impacts on a plane and oblique
+    as many, below its Rayleigh-time bound), Hertz's at speeds 10 times below and above the one its
+    damping is calibrated at (hertz_speed_range), oblique and spinning impacts on a plane and oblique
     impacts of two spheres (equal; 5 mm of density 2700 on 2.5 mm of 4000) at 20 and 100 steps."""
     recs = []
     for material in ("glass", "limestone"):
@@ -413,6 +414,7 @@ def benchmark_set(restitutions=(0.3, 0.5, 0.7, 0.9, 0.95), steps=(9, 20)):
         for e in restitutions:
             for n in steps:
                 recs += damped_normal(law=law, restitution=e, steps_per_contact=2 * n if law == "hertz" else n)
+    recs += hertz_speed_range()
     for n in (20, 100):
         recs += oblique_wall_angles(steps_per_contact=n) + spinning_wall(steps_per_contact=n)
         for angle in (10.0, 45.0):
