@@ -82,8 +82,7 @@ def _relative(path, out):
 def check_settled_bed(scene, state, path):
     """SceneError on --settled unless the bed is of this scene: its count (particles.count or the count
     the bed height gives), diameter and density (to 1e-9 relative), every particle inside the column's
-    box; returns its content hash (sha256 of the file, first 16 hex digits), recorded with the run."""
-    import hashlib
+    box; returns its content hash (bed_sha256), recorded with the run."""
     from .dem_bed import particle_count
     p, g = scene.particles, scene.geometry
     n = state.x.shape[0] + int(state.removed)
@@ -105,7 +104,25 @@ def check_settled_bed(scene, state, path):
     if rule is not None:
         raise SceneError("--settled", f"must be a bed settled for this scene ({rule}); settle it with "
                          "`spoutbed settle` or leave --settled out", str(path))
+    return bed_sha256(path)
+
+
+def bed_sha256(path) -> str:
+    """The content hash a run records of the bed it starts from: sha256 of the file, first 16 hex digits."""
+    import hashlib
     return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()[:16]
+
+
+def check_resumed_bed(settled, extra):
+    """SceneError on --settled when a resumed run is given a bed other than the one it started from
+    (its sha256 in the checkpoint's ``extra``): the checkpoint continues that bed, not this one."""
+    if settled is None:
+        return
+    stored = str(extra.get("settled_bed_sha256", ""))
+    if not pathlib.Path(settled).is_file() or bed_sha256(settled) != stored:
+        raise SceneError("--settled", f"is not the bed the checkpointed run started from ({extra.get('settled_bed')}, "
+                         f"sha256 {stored}); leave --settled out on --resume, or start a new run in another folder",
+                         str(settled))
 
 
 def dem_steps_to(until, t, dt_dem) -> int:
@@ -174,6 +191,8 @@ class CfdDemRun:
         from .particle_averages import ParticleAverager
 
         scene = self.scene
+        if restart is not None:
+            check_resumed_bed(self.settled, load_extra(restart))
         start = restart if restart is not None else _settled_bed(scene, self.out, self.settled, log)
         bundle = build_mesh(geometry_of(scene), mesh_spec_of(scene))
         state, _ = load_checkpoint(start)

@@ -85,6 +85,24 @@ def test_resume_of_another_scene_is_refused(first_run, tmp_path, capsys):
     assert "--resume" in capsys.readouterr().err and not (other / "result.nc").exists()
 
 
+def test_resume_with_another_settled_bed_is_refused(first_run, tmp_path, capsys):
+    """issue 21 item 1: --resume continues the bed the run started from; a --settled of other
+    content (here the same bed with one particle moved by a micrometre) is refused in one line,
+    exit 2, nothing written (it was ignored: the run went on and recorded its first bed)."""
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "checkpoint.npz").write_bytes((first_run / "checkpoint.npz").read_bytes())
+    with np.load(first_run / "settle" / "settled.npz") as data:
+        arrays = {k: np.array(data[k]) for k in data.files}
+    arrays["x"][0, 2] += 1e-6
+    moved = tmp_path / "moved.npz"
+    np.savez(moved, **arrays)
+    assert _run(other, 0.006, "--resume", "--settled", str(moved)) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("spoutbed: error: --settled: is not the bed the checkpointed run")
+    assert sorted(p.name for p in other.iterdir()) == ["checkpoint.npz"]
+
+
 def test_empty_averaging_window_is_refused(tmp_path, capsys):
     out = tmp_path / "run"
     assert main(["run", "zhao2008-slot", "--model", "dem", "--out", str(out), "--set", "numerics.end_time=0.5",
