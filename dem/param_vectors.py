@@ -35,7 +35,7 @@ def pack(config: DEMConfig) -> tuple[np.ndarray, np.ndarray]:
             vec[11] = config.rolling.mu_r_wall if wall else config.rolling.mu_r
         if config.cohesion is not None:
             c = config.cohesion
-            vec[12] = c.surface_tension * math.cos(c.contact_angle)
+            vec[12] = c.surface_tension * math.cos(c.theta)
             vec[13] = c.bridge_volume
             vec[14] = c.rupture_distance()
         out.append(vec)

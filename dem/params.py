@@ -1,7 +1,11 @@
 """Typed, validated parameter objects of the DEM engine (SI units throughout).
 
 Every dataclass is frozen and checks itself in ``__post_init__``; a bad value raises
-``ValueError`` naming the field and the rule it breaks. Engines take these objects, never files.
+``ParameterError`` (meshes.parameter_fields, a ValueError) naming the field and the rule it breaks, the
+field also as its attribute. Engines take these objects, never files. The parameters of the effects
+(class attribute ``effect``: the name in studies/scene/effect_catalog.py) are declared once, here
+(meshes.parameter_fields.declared: unit, doc, rule and the scene's default), and the catalog is built
+from these fields.
 
 Contact laws (one of): ``LinearSpringDashpot`` (seed 001 Eqs. 11-16), ``GranularHooke`` (seed 003
 Eq. 5), ``HertzMindlin`` (seed 002 Table 1-2). Tangential friction (optional, one of):
@@ -18,10 +22,16 @@ from typing import Optional, Union
 
 import numpy as np
 
+from meshes.parameter_fields import check_declared, declared, fail
+
+POSITIVE, NON_NEGATIVE = ("positive",), ("non_negative",)
+RESTITUTION = ("range", 0, 1, "(]")
+POISSON = ("range", -1, 0.5, "()")
+"""Rules of meshes.parameter_fields."""
+
 
 def _fail(obj, name: str, rule: str, value=None) -> None:
-    shown = "" if value is None else f" (got {value!r})"
-    raise ValueError(f"{type(obj).__name__}.{name} {rule}{shown}")
+    fail(obj, name, rule, *(() if value is None else (value,)))
 
 
 def _positive(obj, *names: str) -> None:
@@ -38,19 +48,11 @@ def _non_negative(obj, *names: str) -> None:
             _fail(obj, name, "must be a finite number >= 0", value)
 
 
-def _restitution(obj, *names: str, allow_one: bool = True) -> None:
+def _wall_defaults(obj, *names: str) -> None:
+    """A *_wall field left None takes the particle-particle value of ``name``."""
     for name in names:
-        value = getattr(obj, name)
-        ok = isinstance(value, (int, float)) and 0 < value <= (1.0 if allow_one else 1.0 - 1e-15)
-        if not ok:
-            _fail(obj, name, "must lie in (0, 1]", value)
-
-
-def _poisson(obj, *names: str) -> None:
-    for name in names:
-        value = getattr(obj, name)
-        if not (isinstance(value, (int, float)) and -1.0 < value < 0.5):
-            _fail(obj, name, "must lie in (-1, 0.5)", value)
+        if getattr(obj, name + "_wall") is None:
+            object.__setattr__(obj, name + "_wall", getattr(obj, name))
 
 
 @dataclass(frozen=True)
@@ -82,22 +84,24 @@ class LinearSpringDashpot:
     phases; dem/damping_calibration.py), for the pair of two particles of the median mass (the wall
     value: one such particle); "continuous" keeps Eq. 16's g, exact only as dt -> 0.
     """
-    stiffness: float
-    restitution: float
-    stiffness_wall: Optional[float] = None
-    restitution_wall: Optional[float] = None
+    stiffness: float = declared(unit="N/m", doc="spring constant K, particle-particle", rule=POSITIVE,
+                                scene={"default": 1000.0})
+    restitution: float = declared(unit="-", doc="restitution eta, particle-particle", rule=RESTITUTION,
+                                  scene={"default": 0.9})
+    stiffness_wall: Optional[float] = declared(None, unit="N/m", doc="spring constant K, particle-wall",
+                                               rule=POSITIVE, scene={"default": 1000.0})
+    restitution_wall: Optional[float] = declared(None, unit="-", doc="restitution eta, particle-wall",
+                                                 rule=RESTITUTION, scene={"default": 0.9})
     tangential_stiffness_ratio: float = 2.0 / 7.0
     tangential_damping_ratio: float = 1.0
     damping_calibration: str = "discrete"
+    effect = "contact-linear"
 
     def __post_init__(self):
-        if self.stiffness_wall is None:
-            object.__setattr__(self, "stiffness_wall", self.stiffness)
-        if self.restitution_wall is None:
-            object.__setattr__(self, "restitution_wall", self.restitution)
-        _positive(self, "stiffness", "stiffness_wall", "tangential_stiffness_ratio")
+        _wall_defaults(self, "stiffness", "restitution")
+        check_declared(self)
+        _positive(self, "tangential_stiffness_ratio")
         _non_negative(self, "tangential_damping_ratio")
-        _restitution(self, "restitution", "restitution_wall")
         if self.damping_calibration not in ("discrete", "continuous"):
             _fail(self, "damping_calibration", "must be 'discrete' or 'continuous'", self.damping_calibration)
 
@@ -129,23 +133,29 @@ class GranularHooke:
     the median pair at the configuration's dt has the restitution of the constants' continuous
     collision (dem/contact_laws/hooke.py); "continuous" packs the constants as given.
     """
-    k_n: float
-    k_t: float
-    gamma_n: float
-    gamma_t: float
-    k_n_wall: Optional[float] = None
-    k_t_wall: Optional[float] = None
-    gamma_n_wall: Optional[float] = None
-    gamma_t_wall: Optional[float] = None
+    k_n: float = declared(unit="N/m", doc="normal stiffness, particle-particle", rule=POSITIVE,
+                          scene={"default": 1000.0})
+    k_t: float = declared(unit="N/m", doc="tangential stiffness, particle-particle", rule=POSITIVE,
+                          scene={"default": 1000.0})
+    gamma_n: float = declared(unit="kg/s", doc="normal damping constant, particle-particle", rule=NON_NEGATIVE,
+                              scene={"default": 0.0})
+    gamma_t: float = declared(unit="kg/s", doc="tangential damping constant, particle-particle", rule=NON_NEGATIVE,
+                              scene={"default": 0.0})
+    k_n_wall: Optional[float] = declared(None, unit="N/m", doc="normal stiffness, particle-wall", rule=POSITIVE,
+                                         scene={"default": 1000.0})
+    k_t_wall: Optional[float] = declared(None, unit="N/m", doc="tangential stiffness, particle-wall", rule=POSITIVE,
+                                         scene={"default": 1000.0})
+    gamma_n_wall: Optional[float] = declared(None, unit="kg/s", doc="normal damping constant, particle-wall",
+                                             rule=NON_NEGATIVE, scene={"default": 0.0})
+    gamma_t_wall: Optional[float] = declared(None, unit="kg/s", doc="tangential damping constant, particle-wall",
+                                             rule=NON_NEGATIVE, scene={"default": 0.0})
     damping_per_unit_mass: bool = False
     damping_calibration: str = "discrete"
+    effect = "contact-hooke"
 
     def __post_init__(self):
-        for name in ("k_n", "k_t", "gamma_n", "gamma_t"):
-            if getattr(self, name + "_wall") is None:
-                object.__setattr__(self, name + "_wall", getattr(self, name))
-        _positive(self, "k_n", "k_n_wall", "k_t", "k_t_wall")
-        _non_negative(self, "gamma_n", "gamma_t", "gamma_n_wall", "gamma_t_wall")
+        _wall_defaults(self, "k_n", "k_t", "gamma_n", "gamma_t")
+        check_declared(self)
         if self.damping_calibration not in ("discrete", "continuous"):
             _fail(self, "damping_calibration", "must be 'discrete' or 'continuous'", self.damping_calibration)
 
@@ -172,22 +182,24 @@ class HertzMindlin:
     youngs_modulus E: Pa, poisson nu: -, restitution e: -. The *_wall values are the wall
     material's E and nu and the particle-wall restitution.
     """
-    youngs_modulus: float
-    poisson: float
-    restitution: float
-    youngs_modulus_wall: Optional[float] = None
-    poisson_wall: Optional[float] = None
-    restitution_wall: Optional[float] = None
+    youngs_modulus: float = declared(unit="Pa", doc="Young's modulus of the particles", rule=POSITIVE,
+                                     scene={"default": 200e9})
+    poisson: float = declared(unit="-", doc="Poisson's ratio of the particles", rule=POISSON, scene={"default": 0.3})
+    restitution: float = declared(unit="-", doc="restitution, particle-particle", rule=RESTITUTION,
+                                  scene={"default": 0.9})
+    youngs_modulus_wall: Optional[float] = declared(None, unit="Pa", doc="Young's modulus of the walls",
+                                                    rule=POSITIVE, scene={"default": 200e9})
+    poisson_wall: Optional[float] = declared(None, unit="-", doc="Poisson's ratio of the walls", rule=POISSON,
+                                             scene={"default": 0.34})
+    restitution_wall: Optional[float] = declared(None, unit="-", doc="restitution, particle-wall", rule=RESTITUTION,
+                                                 scene={"default": 0.92})
     damping_calibration: str = "discrete"
     impact_speed: Optional[float] = None
+    effect = "contact-hertz-mindlin"
 
     def __post_init__(self):
-        for name in ("youngs_modulus", "poisson", "restitution"):
-            if getattr(self, name + "_wall") is None:
-                object.__setattr__(self, name + "_wall", getattr(self, name))
-        _positive(self, "youngs_modulus", "youngs_modulus_wall")
-        _poisson(self, "poisson", "poisson_wall")
-        _restitution(self, "restitution", "restitution_wall")
+        _wall_defaults(self, "youngs_modulus", "poisson", "restitution")
+        check_declared(self)
         if self.damping_calibration not in ("discrete", "exact", "liggghts"):
             _fail(self, "damping_calibration", "must be 'discrete', 'exact' or 'liggghts'", self.damping_calibration)
         if self.impact_speed is not None:
@@ -210,13 +222,15 @@ ContactLaw = Union[LinearSpringDashpot, GranularHooke, HertzMindlin]
 class CoulombFriction:
     """Tangential history spring with the Coulomb limit |F_t| <= mu |F_n| (Cundall and Strack 1979;
     LAMMPS/LIGGGHTS 'tangential history'). mu, mu_wall: - (particle-particle, particle-wall)."""
-    mu: float
-    mu_wall: Optional[float] = None
+    mu: float = declared(unit="-", doc="friction coefficient, particle-particle", rule=NON_NEGATIVE,
+                         scene={"default": 0.3})
+    mu_wall: Optional[float] = declared(None, unit="-", doc="friction coefficient, particle-wall", rule=NON_NEGATIVE,
+                                        scene={"default": 0.4})
+    effect = "friction-coulomb"
 
     def __post_init__(self):
-        if self.mu_wall is None:
-            object.__setattr__(self, "mu_wall", self.mu)
-        _non_negative(self, "mu", "mu_wall")
+        _wall_defaults(self, "mu")
+        check_declared(self)
 
 
 @dataclass(frozen=True)
@@ -232,17 +246,17 @@ class FrictionDSHF:
     mu_*: -; v_glide, v_limit: m/s; slope_limit: m/s (the seed's table prints 's').
     The same values apply to walls unless *_wall given via ``wall`` (a FrictionDSHF or None).
     """
-    mu_stick: float = 0.5
-    mu_glide: float = 0.2
-    mu_limit: float = 0.1
-    v_glide: float = 1.0
-    v_limit: float = 10.0
-    slope_limit: float = 100.0
+    mu_stick: float = declared(0.5, unit="-", doc="sticking friction coefficient", rule=NON_NEGATIVE)
+    mu_glide: float = declared(0.2, unit="-", doc="gliding friction coefficient", rule=NON_NEGATIVE)
+    mu_limit: float = declared(0.1, unit="-", doc="high-velocity limit friction coefficient", rule=POSITIVE)
+    v_glide: float = declared(1.0, unit="m/s", doc="gliding velocity", rule=POSITIVE)
+    v_limit: float = declared(10.0, unit="m/s", doc="limit velocity", rule=POSITIVE)
+    slope_limit: float = declared(100.0, unit="m/s", doc="speed scale of the approach to mu_limit", rule=POSITIVE)
     wall: Optional["FrictionDSHF"] = None
+    effect = "friction-dshf"
 
     def __post_init__(self):
-        _positive(self, "mu_limit", "v_glide", "v_limit", "slope_limit", "mu_glide")
-        _non_negative(self, "mu_stick")
+        check_declared(self)
         if self.v_limit < self.v_glide:
             _fail(self, "v_limit", f"must be >= v_glide = {self.v_glide}", self.v_limit)
         if self.wall is not None and not isinstance(self.wall, FrictionDSHF):
@@ -261,13 +275,15 @@ class RollingFriction:
     model A; LIGGGHTS 'rolling_friction cdt'), with the coefficient mu_r of seed 002 Table 2:
     M_r = -mu_r R* |F_n| w_rel/|w_rel|, capped at the torque that stops w_rel within one step.
     mu_r, mu_r_wall: - (particle-particle, particle-wall)."""
-    mu_r: float
-    mu_r_wall: Optional[float] = None
+    mu_r: float = declared(unit="-", doc="rolling friction coefficient, particle-particle", rule=NON_NEGATIVE,
+                           scene={"default": 0.03})
+    mu_r_wall: Optional[float] = declared(None, unit="-", doc="rolling friction coefficient, particle-wall",
+                                          rule=NON_NEGATIVE, scene={"default": 0.032})
+    effect = "rolling-friction"
 
     def __post_init__(self):
-        if self.mu_r_wall is None:
-            object.__setattr__(self, "mu_r_wall", self.mu_r)
-        _non_negative(self, "mu_r", "mu_r_wall")
+        _wall_defaults(self, "mu_r")
+        check_declared(self)
 
 
 @dataclass(frozen=True)
@@ -280,20 +296,28 @@ class LiquidBridge:
     Rupture distance (Lian et al. 1993, J. Colloid Interface Sci. 161:138):
     S_c = (1 + theta/2) V^(1/3), theta in radians. A bridge forms on contact and acts until the gap
     exceeds S_c (hysteresis, tracked per pair). Particle-particle only.
-    surface_tension gamma: N/m; contact_angle theta: rad; bridge_volume V: m3.
+    surface_tension gamma: N/m; contact_angle: deg (``theta`` in rad); bridge_volume V: m3 (a scene
+    gives it as a fraction of one particle's volume, studies.scene.dem_params).
     """
-    surface_tension: float
-    contact_angle: float
-    bridge_volume: float
+    surface_tension: float = declared(unit="N/m", doc="liquid surface tension (water 0.072)", rule=POSITIVE,
+                                      scene={"default": 0.072})
+    contact_angle: float = declared(unit="deg", doc="liquid-solid contact angle", rule=("range", 0.0, 89.0, "[]"),
+                                    scene={"default": 0.0})
+    bridge_volume: float = declared(unit="m3", doc="liquid volume per bridge", rule=POSITIVE, scene={
+        "unit": "-", "default": 1e-3, "doc": "liquid volume per bridge as a fraction of a particle volume"})
+    effect = "cohesion-liquid-bridge"
 
     def __post_init__(self):
-        _positive(self, "surface_tension", "bridge_volume")
-        if not (isinstance(self.contact_angle, (int, float)) and 0 <= self.contact_angle < math.pi / 2):
-            _fail(self, "contact_angle", "must lie in [0, pi/2) rad", self.contact_angle)
+        check_declared(self)
+
+    @property
+    def theta(self) -> float:
+        """The contact angle in radians."""
+        return math.radians(self.contact_angle)
 
     def rupture_distance(self) -> float:
         """Lian et al. (1993): S_c = (1 + theta/2) V^(1/3), m."""
-        return (1.0 + 0.5 * self.contact_angle) * self.bridge_volume ** (1.0 / 3.0)
+        return (1.0 + 0.5 * self.theta) * self.bridge_volume ** (1.0 / 3.0)
 
 
 Friction = Union[CoulombFriction, FrictionDSHF]

@@ -15,7 +15,8 @@ Modules: ``geometry`` (validated inputs), ``tags`` (region ids), ``build``
 ``revolved_volume``), ``export`` (``write_mesh``, ``plot_mesh``),
 ``boundary`` (``boundary_facets`` for DEM walls), ``rectangle`` (``tagged_rectangle``, a small
 dolfinx rectangle for verification).  The outline both families share is ``profile``;
-``atomic`` (atomic file writes) and ``verification_record`` are floors dem stands on too.
+``atomic`` (atomic file writes), ``verification_record`` and ``parameter_fields`` (engine parameters
+declared once) are floors dem stands on too.
 Internals: ``layout`` / ``slot`` / ``conical`` (mesh recipes),
 ``occ_model`` (gmsh), ``sizing`` (the inlet refinement law), ``simplex`` and
 ``arrays`` (numpy helpers).
@@ -28,7 +29,8 @@ _EXPORTS = {"tags": None, "boundary_facets": "boundary", "MeshBundle": "build", 
             "ConicalGeometry": "geometry", "MeshSpec": "geometry", "SlotGeometry": "geometry",
             "quality_report": "quality", "revolved_volume": "quality"}
 """Public names and the module holding each, imported on first use (PEP 562): the light floors of
-this package (``atomic``, ``profile``, ``verification_record``: standard library and numpy only) are
+this package (``atomic``, ``profile``, ``verification_record``, ``parameter_fields``: standard library and
+numpy only) are
 what dem imports, and importing them must not load gmsh or dolfinx."""
 
 

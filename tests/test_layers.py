@@ -1,8 +1,9 @@
 """The layers hold: each package imports only the layers below it (README, Layout).
 
 Every import of every module counts, also those inside functions and the relative ones. From the
-bottom: ``meshes`` (gmsh builders; its floors ``meshes.atomic``, ``meshes.profile`` and
-``meshes.verification_record`` use the standard library and numpy only), ``dem`` (numba, no
+bottom: ``meshes`` (gmsh builders; its floors ``meshes.atomic``, ``meshes.profile``,
+``meshes.verification_record`` and ``meshes.parameter_fields`` use the standard library and numpy
+only), ``dem`` (numba, no
 dolfinx: of meshes only those floors), ``coupling`` (CFD-DEM, whose floors ``coupling.closures``,
 ``coupling.fem``, ``coupling.turbulence`` and ``coupling.boundary`` hold what both models share: drag
 laws and their math, FEM helpers, the gas's k-epsilon model, the inlet velocity in time; of the project they import only each other), ``tfm`` (of
@@ -17,7 +18,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PROJECT = {"meshes", "dem", "coupling", "tfm", "studies", "scenes"}
-MESH_FLOORS = ("meshes.atomic", "meshes.profile", "meshes.verification_record")
+MESH_FLOORS = ("meshes.atomic", "meshes.profile", "meshes.verification_record", "meshes.parameter_fields")
 MODEL_FLOORS = ("coupling.closures", "coupling.fem", "coupling.turbulence", "coupling.boundary")
 ALLOWED = {
     "meshes": ("meshes",),

@@ -1,12 +1,16 @@
 """From a scene to the DEM layer's typed parameters: contact law, friction, rolling, cohesion.
 
 Only the effects the scene switched on are built; the rest stay None and are not compiled into
-the particle kernel.
+the particle kernel. Each effect's parameters are its dem.params class's declared fields; a value the
+class refuses (a rule across fields, such as friction-dshf's v_limit >= v_glide) is a SceneError
+naming effects.EFFECT.FIELD, from the field the engine's error carries.
 """
 import math
 
 from dem import params as dp
+from meshes.parameter_fields import ParameterError
 
+from ..errors import SceneError
 from .effects import for_model
 
 
@@ -16,37 +20,45 @@ CONTACT_LAWS = {"contact-linear": dp.LinearSpringDashpot, "contact-hooke": dp.Gr
 each effect's parameters are the dataclass's keyword arguments."""
 
 
+def built(law, **values):
+    """law(**values), a ParameterError of an effect's field turned into a SceneError naming its key."""
+    try:
+        return law(**values)
+    except ParameterError as exc:
+        if exc.effect is None:
+            raise
+        key = f"effects.{exc.effect}.{exc.field}"
+        raise SceneError(key, f"{exc.detail} (dem.params {exc.owner}.{exc.field})") from None
+
+
 def contact_law(effects):
     """The chosen contact effect as a dem.params contact law."""
     for name, law in CONTACT_LAWS.items():
         if name in effects:
-            return law(**effects[name].values)
+            return built(law, **effects[name].values)
     return None
 
 
 def friction_law(effects):
-    if "friction-coulomb" in effects:
-        v = effects["friction-coulomb"].values
-        return dp.CoulombFriction(mu=v["mu"], mu_wall=v["mu_wall"])
-    if "friction-dshf" in effects:
-        return dp.FrictionDSHF(**effects["friction-dshf"].values)
+    for law in (dp.CoulombFriction, dp.FrictionDSHF):
+        if law.effect in effects:
+            return built(law, **effects[law.effect].values)
     return None
 
 
 def rolling_law(effects):
-    if "rolling-friction" in effects:
-        v = effects["rolling-friction"].values
-        return dp.RollingFriction(mu_r=v["mu_r"], mu_r_wall=v["mu_r_wall"])
+    if dp.RollingFriction.effect in effects:
+        return built(dp.RollingFriction, **effects[dp.RollingFriction.effect].values)
     return None
 
 
 def cohesion_law(effects, diameter):
-    """Liquid bridge: the scene gives the contact angle in degrees and the bridge volume as a
-    fraction of one particle's volume; the DEM takes radians and m3."""
+    """Liquid bridge: the scene gives the bridge volume as a fraction of one particle's volume; the
+    DEM takes m3."""
     if "cohesion-liquid-bridge" in effects:
         v = effects["cohesion-liquid-bridge"].values
-        return dp.LiquidBridge(surface_tension=v["surface_tension"], contact_angle=math.radians(v["contact_angle"]),
-                               bridge_volume=v["bridge_volume"] * math.pi * diameter ** 3 / 6.0)
+        return built(dp.LiquidBridge, surface_tension=v["surface_tension"], contact_angle=v["contact_angle"],
+                     bridge_volume=v["bridge_volume"] * math.pi * diameter ** 3 / 6.0)
     return None
 
 

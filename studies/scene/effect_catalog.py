@@ -6,6 +6,7 @@ default, unit, doc, rule); ``declared_params`` reads them from there.
 Seeds are the four source papers: 000 Rong & Zhan (2010), 001 the Fluent TFM/DEM
 comparison of the Zhao (2008) slot bed, 002 the OpenFOAM/CFDEM comparison, 003 Vila et al.
 """
+from dem import params as dp
 from tfm import params as tp
 
 from . import rules as r
@@ -68,60 +69,32 @@ def _drag():
 
 
 def _contact():
-    pos = r.positive()
-    e_rule = r.Between("must lie in (0, 1]", 0.0, 1.0000001, False)
-    nu_rule = r.Between("must lie in (-1, 0.5)", -1.0, 0.5, False)
     return [
         Effect("contact-linear", "contact", DEM,
                "F = [K delta + gamma (u12.e12)] e12, gamma = -2 m12 ln(eta)/t_coll, "
                "t_coll = sqrt(pi^2 + ln^2 eta) sqrt(m12/K)",
-               "seed 001 Eqs. 11-16", "linear spring-dashpot (Fluent DEM)",
-               (Param("stiffness", "N/m", 1000.0, "spring constant K, particle-particle", pos),
-                Param("restitution", "-", 0.9, "restitution eta, particle-particle", e_rule),
-                Param("stiffness_wall", "N/m", 1000.0, "spring constant K, particle-wall", pos),
-                Param("restitution_wall", "-", 0.9, "restitution eta, particle-wall", e_rule))),
+               "seed 001 Eqs. 11-16", "linear spring-dashpot (Fluent DEM)", declared_params(dp.LinearSpringDashpot)),
         Effect("contact-hooke", "contact", DEM,
                "F = (k_n delta_n - gamma_n v_n) + (k_t delta_t - gamma_t v_t)",
                "seed 003 Eq. 5", "granular Hooke with given stiffnesses and damping constants",
-               (Param("k_n", "N/m", 1000.0, "normal stiffness, particle-particle", pos),
-                Param("k_t", "N/m", 1000.0, "tangential stiffness, particle-particle", pos),
-                Param("gamma_n", "kg/s", 0.0, "normal damping constant, particle-particle", r.non_negative()),
-                Param("gamma_t", "kg/s", 0.0, "tangential damping constant, particle-particle", r.non_negative()),
-                Param("k_n_wall", "N/m", 1000.0, "normal stiffness, particle-wall", pos),
-                Param("k_t_wall", "N/m", 1000.0, "tangential stiffness, particle-wall", pos),
-                Param("gamma_n_wall", "kg/s", 0.0, "normal damping constant, particle-wall", r.non_negative()),
-                Param("gamma_t_wall", "kg/s", 0.0, "tangential damping constant, particle-wall", r.non_negative()))),
+               declared_params(dp.GranularHooke)),
         Effect("contact-hertz-mindlin", "contact", DEM,
                "F_n = -4/3 E* sqrt(R*) delta^3/2 - eta_n delta^1/4 v_n, F_t = -16/3 G* sqrt(R* delta) delta_t",
                "seed 002 Table 1 (Hertz 1882; Mindlin 1949; damping of Tsuji et al. 1992)",
-               "Hertz normal, Mindlin tangential, damping from restitution",
-               (Param("youngs_modulus", "Pa", 200e9, "Young's modulus of the particles", pos),
-                Param("poisson", "-", 0.3, "Poisson's ratio of the particles", nu_rule),
-                Param("restitution", "-", 0.9, "restitution, particle-particle", e_rule),
-                Param("youngs_modulus_wall", "Pa", 200e9, "Young's modulus of the walls", pos),
-                Param("poisson_wall", "-", 0.34, "Poisson's ratio of the walls", nu_rule),
-                Param("restitution_wall", "-", 0.92, "restitution, particle-wall", e_rule))),
+               "Hertz normal, Mindlin tangential, damping from restitution", declared_params(dp.HertzMindlin)),
         Effect("friction-coulomb", "friction", DEM,
                "|F_t| <= mu |F_n|, tangential history spring truncated at the Coulomb limit",
                "seed 002 Table 2 (Cundall & Strack 1979)", "Coulomb friction with tangential history",
-               (Param("mu", "-", 0.3, "friction coefficient, particle-particle", r.non_negative()),
-                Param("mu_wall", "-", 0.4, "friction coefficient, particle-wall", r.non_negative()))),
+               declared_params(dp.CoulombFriction)),
         Effect("friction-dshf", "friction", DEM,
                "mu_f(v_r): stick-glide interpolation below v_glide, mu_glide up to v_limit, "
                "mu_glide (1 + v_ratio)/(1 + mu_ratio v_ratio) above",
                "seed 001 Eqs. 17-21", "velocity-dependent friction (Fluent 'friction-dshf')",
-               (Param("mu_stick", "-", 0.5, "sticking friction coefficient", r.non_negative()),
-                Param("mu_glide", "-", 0.2, "gliding friction coefficient", r.non_negative()),
-                Param("mu_limit", "-", 0.1, "high-velocity limit friction coefficient", r.positive()),
-                Param("v_glide", "m/s", 1.0, "gliding velocity", pos),
-                Param("v_limit", "m/s", 10.0, "limit velocity", pos),
-                Param("slope_limit", "m/s", 100.0, "speed scale of the approach to mu_limit", pos))),
+               declared_params(dp.FrictionDSHF)),
         Effect("rolling-friction", "rolling", DEM,
                "M_r = -mu_r |F_n| R* omega_rel/|omega_rel| (constant directional torque)",
                "seed 002 Table 2 (Zhou et al., Physica A 269 (1999) 536)", "rolling resistance",
-               (Param("mu_r", "-", 0.03, "rolling friction coefficient, particle-particle", r.non_negative()),
-                Param("mu_r_wall", "-", 0.032, "rolling friction coefficient, particle-wall", r.non_negative())),
-               requires=("particle-rotation",)),
+               declared_params(dp.RollingFriction), requires=("particle-rotation",)),
         Effect("particle-rotation", "rotation", DEM,
                "I dw/dt = sum of contact and fluid torques", "seed 000 Eq. 2",
                "angular velocity of each particle is integrated"),
@@ -129,9 +102,7 @@ def _contact():
                "F_cap(S) of a pendular bridge with rupture at S_c = (1 + theta/2) V^1/3",
                "Willett et al., Langmuir 16 (2000) 9396; Lian et al., J. Colloid Interface Sci. 161 "
                "(1993) 138; seed 003 (wet runs)", "liquid-bridge capillary cohesion of wet particles",
-               (Param("surface_tension", "N/m", 0.072, "liquid surface tension (water 0.072)", pos),
-                Param("contact_angle", "deg", 0.0, "liquid-solid contact angle", r.closed_interval(0.0, 89.0)),
-                Param("bridge_volume", "-", 1e-3, "liquid volume per bridge as a fraction of a particle volume", pos))),
+               declared_params(dp.LiquidBridge)),
     ]
 
 

@@ -19,11 +19,18 @@ from dem.params import (CoulombFriction, DEMConfig, FrictionDSHF, GranularHooke,
     (lambda: CoulombFriction(mu=-0.1), "mu"),
     (lambda: FrictionDSHF(v_glide=2.0, v_limit=1.0), "v_limit"),
     (lambda: RollingFriction(mu_r=float("nan")), "mu_r"),
-    (lambda: LiquidBridge(0.072, 2.0, 1e-12), "contact_angle"),
+    (lambda: LiquidBridge(0.072, 95.0, 1e-12), "contact_angle"),
 ])
 def test_validation_names_field(make, field):
     with pytest.raises(ValueError, match=field):
         make()
+
+
+def test_dshf_gliding_coefficient_may_be_zero():
+    """mu_glide >= 0, as the scene catalog always allowed (the engine wanted > 0 when the two were declared
+    apart): Eqs. 18-20 then give mu_stick at rest, 0 from v_glide on."""
+    law = FrictionDSHF(mu_glide=0.0)
+    assert law.mu_f(0.0) == 0.5 and law.mu_f(2.0) == 0.0 and law.mu_f(50.0) == 0.0
 
 
 def test_wall_values_default_to_particle_values():

@@ -28,6 +28,8 @@ CASES = [
     ("zhao2008-slot", ["effects.drag-magic=on"], "effects.drag-magic", "unknown effect"),
     ("zhao2008-slot", ["effects.contact-linear.spring=3"], "effects.contact-linear.spring", "unknown parameter"),
     ("zhao2008-slot", ["effects.contact-linear.stiffness=-5"], "effects.contact-linear.stiffness", "must be > 0"),
+    # a rule across two fields, kept by the engine (dem.params.FrictionDSHF) and named from its error's field
+    ("zhao2008-slot", ["effects.friction-dshf.v_limit=0.5"], "effects.friction-dshf.v_limit", "must be >= v_glide"),
     ("zhao2008-slot", ["effects.drag-ergun=on"], "effects", "group 'drag' takes one"),
     ("zhao2008-slot", ["effects.drag-gidaspow=off"], "effects", "needs one 'drag' effect"),
     ("zhao2008-slot", ["effects.particle-rotation=off"], "effects.rotational-drag", "requires effect"),

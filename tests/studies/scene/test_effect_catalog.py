@@ -47,7 +47,21 @@ def test_changing_the_engine_field_changes_the_catalog(monkeypatch):
 def test_every_effect_parameter_comes_from_an_engine_field():
     fields = _engine_fields()
     alone = [f"{e.name}.{p.name}" for e in effect_catalog.REGISTRY.effects.values() for p in e.params
-             if id(p.source) not in fields and e.models == ("tfm",)]
+             if id(p.source) not in fields and e.group != "void-fraction"]
     assert not alone, f"declared only in studies/: {alone}"
     some = [p for e in effect_catalog.REGISTRY.effects.values() for p in e.params]
-    assert len(some) > 10
+    assert len(some) > 40   # the check saw the parameters (about fifty today)
+
+
+def test_a_scene_form_is_declared_on_the_engine_field():
+    """Where the scene gives a parameter otherwise than the engine takes it, the field says so: the wall's
+    Poisson ratio defaults to 0.34 in a scene but to the particles' value (None) in dem.params, and the
+    bridge volume is a fraction of a particle volume in a scene but m3 in the engine."""
+    catalog = effect_catalog.REGISTRY.effects
+    field = _field(dp.HertzMindlin, "poisson_wall")
+    param = catalog["contact-hertz-mindlin"].param("poisson_wall")
+    assert param.source is field and field.default is None
+    assert param.default == field.metadata["scene"]["default"]
+    assert dp.HertzMindlin(2e11, 0.3, 0.9).poisson_wall == 0.3
+    bridge = catalog["cohesion-liquid-bridge"].param("bridge_volume")
+    assert (bridge.unit, bridge.source.metadata["unit"]) == ("-", "m3")
