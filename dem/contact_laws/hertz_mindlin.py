@@ -15,9 +15,9 @@ velocity-Verlet collision at the configuration's dt has the mean restitution e o
 (dem/damping_calibration.py, exponent 3/2, g = c sqrt(3/2)), for the median pair
 (dem.contact_laws.pairs.median_pair) at the reference impact speed (discrete_damping_coefficient);
 or LIGGGHTS' c = -2 sqrt(5/6) ln e / sqrt(ln^2 e + pi^2) ("liggghts"). The step in contact-time
-units grows as v^(1/5), so the discrete calibration is exact at the reference speed only: at 18
-steps per contact (e = 0.3) the mean restitution of impacts 10 times slower or faster than the
-reference is within about 1 % (docs/verification.md, dem.chung_ooi_hertz_speed_range).
+units grows as v^(1/5), so the discrete calibration is exact at the reference speed only: with 18
+steps per contact there (e = 0.3) impacts 10 times slower have a mean restitution 0.8 % high, 10
+times faster 1.5 % low; below 0.5 % for e >= 0.5 (docs/verification.md, dem.chung_ooi_hertz_speed_range).
 
 Critical time: the Rayleigh time T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766) of the smallest
 particle (Li et al. 2005, the usual choice for Hertzian DEM); dt accepted up to MAX_DT_FRACTION of it.
