@@ -1,6 +1,7 @@
 """Typed, validated parameters of the CFD-DEM gas solver and coupling (SI units throughout).
 
-Frozen dataclasses that check themselves; a bad value raises ``ValueError`` naming the field.
+Frozen dataclasses that check themselves; a bad value raises ``ParameterError`` (meshes.parameter_fields,
+a ValueError) naming the field, also as its attribute.
 Engines take these, never files (``studies/`` turns scene keys into them).
 
 Coordinates: the gas lives on a 2D planar x-z mesh (mesh coordinate 0 = x, 1 = z, gravity along
@@ -12,6 +13,7 @@ import math
 from dataclasses import dataclass
 
 from coupling.boundary.inlet_schedule import check_schedule
+from meshes.parameter_fields import check_declared, declared, fail
 
 MODELS = ("A", "B")
 WALLS = ("no-slip", "slip")
@@ -19,8 +21,7 @@ VOID_METHODS = ("centres", "smoothed")
 
 
 def _fail(obj, name, rule, value=None):
-    shown = "" if value is None else f" (got {value!r})"
-    raise ValueError(f"{type(obj).__name__}.{name} {rule}{shown}")
+    fail(obj, name, rule, *(() if value is None else (value,)))
 
 
 def _positive(obj, *names):
@@ -107,17 +108,20 @@ class VoidFractionParams:
     """Particle-to-mesh void fraction (coupling.void_fraction, coupling.helmholtz_filter).
 
     method "centres" (raw, DG0) or "smoothed" (Helmholtz filter of the raw field, CG1, length
-    filter_length m, about 2-3 d_p); the field passed to the gas is clipped to [clip_min, 1].
+    filter_length m, about 2-3 d_p); the field passed to the gas is clipped to [clip_min, 1]. The
+    parameters of the effects void-fraction-centres (clip_min) and void-fraction-smoothed (the filter
+    length, which a scene gives in particle diameters, and clip_min) are declared here, once
+    (meshes.parameter_fields.declared).
     """
     method: str = "smoothed"
-    filter_length: float = 5e-3
-    clip_min: float = 0.3
+    filter_length: float = declared(5e-3, unit="m", doc="filter length L", rule=("positive",), scene={
+        "name": "length", "unit": "d_p", "default": 2.5, "doc": "filter length L in particle diameters"})
+    clip_min: float = declared(0.3, unit="-", doc="lowest void fraction passed to the gas",
+                               rule=("range", 0.0, 1.0, "()"))
 
     def __post_init__(self):
         _one_of(self, "method", VOID_METHODS)
-        _positive(self, "filter_length")
-        if not (0.0 < self.clip_min < 1.0):
-            _fail(self, "clip_min", "must lie in (0, 1)", self.clip_min)
+        check_declared(self)
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ off (not compiled, coupling.interphase_forces) unless the scene names them.
 """
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 
+from .effect_catalog import REGISTRY
 from .effects import for_model
 from ..errors import NotAvailable, SceneError
 
@@ -31,11 +32,12 @@ def gas_model(effects) -> str:
 
 
 def void_fraction_params(effects, diameter) -> VoidFractionParams:
-    """Centre counts or the Helmholtz-smoothed field; the filter length is given in d_p."""
+    """Centre counts or the Helmholtz-smoothed field (its catalog defaults when the scene names neither); the
+    scene gives the filter length in d_p (the scene form of VoidFractionParams.filter_length)."""
     if "void-fraction-centres" in effects:
         return VoidFractionParams("centres", filter_length=diameter, clip_min=effects["void-fraction-centres"]["clip_min"])
-    v = effects["void-fraction-smoothed"].values if "void-fraction-smoothed" in effects else {"length": 2.5,
-                                                                                             "clip_min": 0.3}
+    v = effects["void-fraction-smoothed"].values if "void-fraction-smoothed" in effects else {
+        p.name: p.default for p in REGISTRY.effects["void-fraction-smoothed"].params}
     return VoidFractionParams("smoothed", filter_length=v["length"] * diameter, clip_min=v["clip_min"])
 
 

@@ -6,11 +6,11 @@ default, unit, doc, rule); ``declared_params`` reads them from there.
 Seeds are the four source papers: 000 Rong & Zhan (2010), 001 the Fluent TFM/DEM
 comparison of the Zhao (2008) slot bed, 002 the OpenFOAM/CFDEM comparison, 003 Vila et al.
 """
+from coupling import params as cp
 from dem import params as dp
 from tfm import params as tp
 
-from . import rules as r
-from .effects import Effect, Group, Param, Registry, declared_params
+from .effects import Effect, Group, Registry, declared_params
 
 BOTH = ("tfm", "dem")
 DEM = ("dem",)
@@ -119,13 +119,12 @@ def _coupling():
         Effect("void-fraction-centres", "void-fraction", DEM,
                "eps_c = 1 - sum_{p in c} V_p / V_c, clipped to [clip_min, 1]", "volume fraction from particle centres (CFD-DEM practice)",
                "each particle's volume counted in the cell holding its centre",
-               (Param("clip_min", "-", 0.3, "lowest void fraction passed to the gas", r.open_interval(0.0, 1.0)),)),
+               declared_params(cp.VoidFractionParams, "clip_min")),
         Effect("void-fraction-smoothed", "void-fraction", DEM,
                "e - L^2 lap e = e_raw (Helmholtz filter), clipped to [clip_min, 1]",
                "as in the Lethe and CFDEM smoothing models",
                "centre-based void fraction smoothed over a length of a few particle diameters",
-               (Param("length", "d_p", 2.5, "filter length L in particle diameters", r.positive()),
-                Param("clip_min", "-", 0.3, "lowest void fraction passed to the gas", r.open_interval(0.0, 1.0)))),
+               declared_params(cp.VoidFractionParams, "filter_length", "clip_min")),
         Effect("lift-saffman", "lift", DEM,
                "F = 1.61 d^2 (mu rho_g)^1/2 |w_g|^-1/2 (u_g - u_p) x w_g, w_g = curl u_g",
                "seed 000 (Saffman, J. Fluid Mech. 22 (1965) 385; Mei 1992 correction)", "shear lift"),

@@ -47,7 +47,7 @@ def test_changing_the_engine_field_changes_the_catalog(monkeypatch):
 def test_every_effect_parameter_comes_from_an_engine_field():
     fields = _engine_fields()
     alone = [f"{e.name}.{p.name}" for e in effect_catalog.REGISTRY.effects.values() for p in e.params
-             if id(p.source) not in fields and e.group != "void-fraction"]
+             if id(p.source) not in fields]
     assert not alone, f"declared only in studies/: {alone}"
     some = [p for e in effect_catalog.REGISTRY.effects.values() for p in e.params]
     assert len(some) > 40   # the check saw the parameters (about fifty today)
@@ -65,3 +65,13 @@ def test_a_scene_form_is_declared_on_the_engine_field():
     assert dp.HertzMindlin(2e11, 0.3, 0.9).poisson_wall == 0.3
     bridge = catalog["cohesion-liquid-bridge"].param("bridge_volume")
     assert (bridge.unit, bridge.source.metadata["unit"]) == ("-", "m3")
+
+
+def test_the_void_fraction_length_is_the_filter_length_in_particle_diameters():
+    """void-fraction-smoothed.length is VoidFractionParams.filter_length's scene form: L = length d_p (m)."""
+    from studies.scene.coupling_params import coupling_params
+    from studies.scene.scene import load_scene
+    param = effect_catalog.REGISTRY.effects["void-fraction-smoothed"].param("length")
+    assert param.source is _field(cp.VoidFractionParams, "filter_length")
+    scene = load_scene("zhao2008-slot", ["effects.void-fraction-smoothed.length=3"], models=["dem"])
+    assert coupling_params(scene).void_fraction.filter_length == 3 * scene.particles.diameter
