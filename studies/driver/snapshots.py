@@ -113,8 +113,8 @@ def _declare_precision(folder: pathlib.Path, element):
     import h5py
     kinds = {"f": "Float", "i": "Int", "u": "UInt"}
     for item in element.iter("DataItem"):
-        if item.get("Format") == "HDF":
-            file, _, dataset = item.text.strip().partition(":")
+        file, _, dataset = (item.text or "").strip().partition(":")
+        if item.get("Format") == "HDF" and (folder / file).is_file():   # a removed .h5: left as written
             with h5py.File(folder / file, "r") as h5:
                 dtype = h5[dataset].dtype
             item.set("NumberType", kinds[dtype.kind])

@@ -1,7 +1,8 @@
 """The falling body of test_driver_loop (x = g t^2 / 2, v = g t) as a model whose snapshots are
 what a run writes, through the same writers: its fields as a dolfinx XDMF + HDF5 step
-(meshes.export.write_fields_xdmf) on a unit square of 2 x 2 cells, pressure = x (1 + X) (CG1) and
-gas_velocity = (v, -x) (P2); with ``FallingBed``, also its particles as particles.vtu
+(meshes.export.write_fields_xdmf) on a unit square of 2 x 2 squares cut into 8 triangles,
+pressure = x (1 + X) (CG1), gas_velocity = (v, -x) (P2) and, per cell as the TFM's, solids_fraction
+= x X at the cell's centroid (DG0); with ``FallingBed``, also its particles as particles.vtu
 (dem.snapshot.write_snapshot, as run_dem writes them). Shared by the tests that read the series
 (test_snapshot_series with meshio, test_snapshot_paraview with ParaView)."""
 from types import SimpleNamespace
@@ -16,7 +17,7 @@ TOP = 0.5                                         # m, the particles' height at 
 
 
 class FallingFields(Falling):
-    """The falling body whose snapshot is a dolfinx XDMF of two fields made of its state."""
+    """The falling body whose snapshot is a dolfinx XDMF of three fields made of its state."""
 
     def snapshot(self, folder, t):
         from dolfinx import fem, mesh
@@ -25,10 +26,12 @@ class FallingFields(Falling):
         square = mesh.create_unit_square(MPI.COMM_WORLD, 2, 2)
         p = fem.Function(fem.FunctionSpace(square, ("CG", 1)), name="pressure")
         u = fem.Function(fem.VectorFunctionSpace(square, ("CG", 2)), name="gas_velocity")
+        a = fem.Function(fem.FunctionSpace(square, ("DG", 0)), name="solids_fraction")
         x, v = self.x, self.v
         p.interpolate(lambda X: x * (1.0 + X[0]))
         u.interpolate(lambda X: np.vstack([np.full(X.shape[1], v), np.full(X.shape[1], -x)]))
-        return [write_fields_xdmf(folder, "fields", square, [p, u], t)]
+        a.interpolate(lambda X: x * X[0])
+        return [write_fields_xdmf(folder, "fields", square, [p, u, a], t)]
 
 
 class FallingBed(FallingFields):

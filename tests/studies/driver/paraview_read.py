@@ -3,8 +3,9 @@ ParaView's own readers make of time series files, printed as one JSON line on st
 
 Usage: pvpython paraview_read.py FILE[:READER] ...  READER is a paraview.simple reader
 (XDMFReader, Xdmf3ReaderS, Xdmf3ReaderT, PVDReader); without it, the one ParaView picks for the
-file (OpenDataFile, as File > Open does). Per file: the reader's name, its time steps, and at each
-step the number of points, the bounds and, per point array, the range of each component."""
+file (paraview.simple.OpenDataFile). Per file: the reader's name, its time steps, and at each
+step the numbers of points and cells, the bounds and, per point array and per cell array, the range
+of each component."""
 import json
 import sys
 
@@ -26,17 +27,21 @@ def times_of(reader):
     return [values] if isinstance(values, (int, float)) else list(values)
 
 
+def ranges(arrays):
+    """{name: [(min, max) of each component]} of a reader's PointData or CellData."""
+    return {name: [list(arrays[name].GetRange(c)) for c in range(arrays[name].GetNumberOfComponents())]
+            for name in arrays.keys()}
+
+
 def read(spec):
     reader = reader_of(spec)
     steps = []
     for t in times_of(reader):
         reader.UpdatePipeline(t)
         info = reader.GetDataInformation()
-        arrays = {name: [list(reader.PointData[name].GetRange(c))
-                         for c in range(reader.PointData[name].GetNumberOfComponents())]
-                  for name in reader.PointData.keys()}
-        steps.append({"t": t, "points": info.GetNumberOfPoints(), "bounds": list(info.GetBounds()),
-                      "arrays": arrays})
+        steps.append({"t": t, "points": info.GetNumberOfPoints(), "cells": info.GetNumberOfCells(),
+                      "bounds": list(info.GetBounds()), "point_arrays": ranges(reader.PointData),
+                      "cell_arrays": ranges(reader.CellData)})
     return {"reader": reader.GetXMLName(), "times": times_of(reader), "steps": steps}
 
 

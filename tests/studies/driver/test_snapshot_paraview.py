@@ -1,7 +1,7 @@
 """A run's snapshot series opened by ParaView's own readers (Debian's paraview 5.11 through
 pvpython, headless: no window is opened, nothing rendered): the fields' XDMF series
-DIR/snapshots/fields.xdmf by the reader File > Open picks (OpenDataFile) and by each of the three
-XDMF readers ParaView offers, the particles' collection DIR/snapshots/particles.pvd by its PVD
+DIR/snapshots/fields.xdmf by the reader paraview.simple.OpenDataFile picks and by each of the
+three XDMF readers ParaView offers, the particles' collection DIR/snapshots/particles.pvd by its PVD
 reader. The run is the falling body of test_driver_loop driven by the run driver, its snapshots
 written by the writers of a real run (falling_snapshots.FallingBed).
 
@@ -9,8 +9,9 @@ Expected values, from the model's rules alone: steps of 1.0, 1.5, 0.5 ms in turn
 1.5 ms) end at 1.5, 2, 3, 4.5, 5, 6, 7.5, 8, 9, 10.5, ... ms; a snapshot is taken at the end of the
 first step at or past each multiple of outputs.snapshot_interval = 5 ms up to numerics.end_time
 = 20 ms: at 5, 10.5, 15 and 20 ms. There the body has fallen x = g t^2 / 2 at v = g t (exact
-step rule), so on the unit square pressure = x (1 + X) ranges over [x, 2 x] and gas_velocity is
-(v, -x, 0) everywhere; the 5 particles (radii 1 to 3 mm) sit at height TOP - x, moving (0, -v, 0)."""
+step rule), so on the unit square pressure = x (1 + X) ranges over [x, 2 x], gas_velocity is
+(v, -x, 0) everywhere, and solids_fraction = x X at the centroids of the 8 triangles (X = 1/6, 1/3,
+2/3, 5/6) over [x / 6, 5 x / 6]; the 5 particles (radii 1 to 3 mm) sit at height TOP - x, moving (0, -v, 0)."""
 import json
 import pathlib
 import shutil
@@ -26,7 +27,7 @@ from test_driver_loop import G, scene_of
 PVPYTHON = shutil.which("pvpython")
 SCRIPT = pathlib.Path(__file__).with_name("paraview_read.py")
 TIMES = (0.005, 0.0105, 0.015, 0.02)                  # s, the snapshots' times (docstring)
-XDMF_READERS = ("", ":XDMFReader", ":Xdmf3ReaderS", ":Xdmf3ReaderT")   # "": the one File > Open picks
+XDMF_READERS = ("", ":XDMFReader", ":Xdmf3ReaderS", ":Xdmf3ReaderT")   # "": the one OpenDataFile picks
 RTOL = 1e-12                                          # the files hold doubles: read back as written
 
 pytestmark = pytest.mark.skipif(PVPYTHON is None, reason="ParaView is absent (pvpython not found): "
@@ -55,9 +56,12 @@ def test_paraview_reads_the_fields_xdmf_series_step_by_step(paraview, reader):
     assert [s["t"] for s in series["steps"]] == series["times"]
     for t, step in zip(TIMES, series["steps"]):
         x, v = 0.5 * G * t * t, G * t
-        assert step["points"] == 9 and set(step["arrays"]) == {"pressure", "gas_velocity"}
-        np.testing.assert_allclose(step["arrays"]["pressure"], [[x, 2.0 * x]], rtol=RTOL)
-        np.testing.assert_allclose(step["arrays"]["gas_velocity"], [[v, v], [-x, -x], [0.0, 0.0]], rtol=RTOL)
+        points, cells = step["point_arrays"], step["cell_arrays"]
+        assert (step["points"], step["cells"]) == (9, 8)
+        assert set(points) == {"pressure", "gas_velocity"} and set(cells) == {"solids_fraction"}
+        np.testing.assert_allclose(points["pressure"], [[x, 2.0 * x]], rtol=RTOL)
+        np.testing.assert_allclose(points["gas_velocity"], [[v, v], [-x, -x], [0.0, 0.0]], rtol=RTOL)
+        np.testing.assert_allclose(cells["solids_fraction"], [[x / 6.0, 5.0 * x / 6.0]], rtol=RTOL)
 
 
 def test_paraview_reads_the_particles_pvd_series_step_by_step(paraview):
@@ -67,7 +71,8 @@ def test_paraview_reads_the_particles_pvd_series_step_by_step(paraview):
     n = len(RADII)
     for t, step in zip(TIMES, series["steps"]):
         x, v = 0.5 * G * t * t, G * t
-        assert step["points"] == n and {"radius", "velocity"} <= set(step["arrays"])
+        arrays = step["point_arrays"]
+        assert step["points"] == n and {"radius", "velocity"} <= set(arrays)
         np.testing.assert_allclose(step["bounds"][2:4], [TOP - x, TOP - x], rtol=RTOL)
-        np.testing.assert_allclose(step["arrays"]["radius"], [[min(RADII), max(RADII)]], rtol=RTOL)
-        np.testing.assert_allclose(step["arrays"]["velocity"][1], [-v, -v], rtol=RTOL)
+        np.testing.assert_allclose(arrays["radius"], [[min(RADII), max(RADII)]], rtol=RTOL)
+        np.testing.assert_allclose(arrays["velocity"][1], [-v, -v], rtol=RTOL)

@@ -4,8 +4,8 @@ are listed in one file DIR/snapshots/STEM.xdmf that meshio.xdmf.TimeSeriesReader
 step by step with the times of DIR/snapshots/index.json; a run that fails, leaving a snapshot
 written after its last checkpoint, and is resumed ends with the series of the straight run (that
 snapshot once, written again, not twice). The falling body of test_driver_loop as the model, its
-fields on a unit square of 2 x 2 cells: pressure = x (1 + X), gas_velocity = (v, -x) (P2)
-(falling_snapshots.FallingFields)."""
+fields on a unit square of 2 x 2 cells: pressure = x (1 + X), gas_velocity = (v, -x) (P2), read
+here, and a cell field (falling_snapshots.FallingFields)."""
 import json
 
 import meshio
