@@ -6,6 +6,7 @@ import pytest
 
 from dem.params import (CoulombFriction, DEMConfig, FrictionDSHF, GranularHooke, HertzMindlin,
                         LinearSpringDashpot, LiquidBridge, Material, RollingFriction, Walls)
+from meshes.parameter_fields import ParameterError
 
 
 @pytest.mark.parametrize("make, field", [
@@ -22,8 +23,9 @@ from dem.params import (CoulombFriction, DEMConfig, FrictionDSHF, GranularHooke,
     (lambda: LiquidBridge(0.072, 95.0, 1e-12), "contact_angle"),
 ])
 def test_validation_names_field(make, field):
-    with pytest.raises(ValueError, match=field):
+    with pytest.raises(ParameterError, match=field) as caught:
         make()
+    assert caught.value.field == field   # the field itself, not only the words
 
 
 def test_dshf_gliding_coefficient_may_be_zero():
