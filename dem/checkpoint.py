@@ -1,13 +1,12 @@
 """Save and load a run (state + contact history) as .npz, atomically (temp name + os.replace)."""
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 
 from dem.state import ParticleState
-from meshes.atomic import atomic_path
+from meshes.atomic import write_npz
 
 # present when external (gas) forces were set; "list" ("half") in checkpoints of the half list
 # (older checkpoints hold the full list, converted on restart)
@@ -28,10 +27,7 @@ def save_checkpoint(path, sim, extra=None) -> Path:
                   removed_ids=np.asarray(getattr(sim, "removed_ids", []), dtype=np.int64))
     arrays.update({"h_" + k: v for k, v in sim.history().items()})
     arrays.update({"e_" + k: np.asarray(v) for k, v in (extra or {}).items()})
-    with atomic_path(path) as tmp, open(tmp, "wb") as fh:
-        np.savez(fh, **arrays)
-        fh.flush()
-        os.fsync(fh.fileno())
+    write_npz(path, arrays)
     return path
 
 

@@ -40,7 +40,7 @@ from dolfinx import fem
 from mpi4py import MPI
 
 from meshes import tags
-from meshes.atomic import atomic_path
+from meshes.atomic import write_npz
 from tfm.grid_sampling import sample_on_grid  # noqa: F401 (re-exported)
 from tfm.solids_continuity import outflow_rate_form
 from tfm.solver import TFMSolver
@@ -174,9 +174,7 @@ def save_checkpoint(solver, path, run_state=None):
     arrays = solver.state_arrays()
     for name, value in (run_state or {}).items():
         arrays["run." + name] = np.asarray(value)
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **arrays)
+    write_npz(path, arrays)
 
 
 def load_checkpoint(solver, path):
