@@ -10,8 +10,8 @@ from pathlib import Path
 @contextlib.contextmanager
 def atomic_path(path):
     """Yield a temporary path beside `path`; on success it replaces `path` (mode 0644), on error it
-    is removed. An OSError that names no file (a full disk met by a write) is raised again naming
-    `path`, so that its one-line report says which file could not be written."""
+    is removed. An OSError that names no file (a full disk met by a write) or the temporary one is
+    raised again naming `path`, so that its one-line report says which file could not be written."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}-", suffix=".tmp", dir=path.parent)
@@ -22,7 +22,7 @@ def atomic_path(path):
         os.replace(tmp, path)
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
-        if exc.filename is None and exc.errno is not None:
+        if exc.errno is not None and (exc.filename is None or str(exc.filename) == str(tmp)):
             raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from exc
         raise
     except BaseException:

@@ -183,9 +183,14 @@ COMPRESSION = {"zlib": True, "complevel": 4}
 
 def write_netcdf(ds, path):
     """``ds`` as NetCDF4 (HDF5), every numeric data variable compressed (COMPRESSION; HDF5 does not
-    filter variable-length strings)."""
-    ds.to_netcdf(path, engine="netcdf4", format="NETCDF4",
-                 encoding={name: dict(COMPRESSION) for name, v in ds.data_vars.items() if v.dtype.kind in "fiub"})
+    filter variable-length strings). The library's own failures (a full disk is 'NetCDF: HDF error',
+    a RuntimeError) are raised as an OSError naming ``path``: one line, exit 1, from the command line."""
+    try:
+        ds.to_netcdf(path, engine="netcdf4", format="NETCDF4",
+                     encoding={name: dict(COMPRESSION) for name, v in ds.data_vars.items() if v.dtype.kind in "fiub"})
+    except RuntimeError as exc:
+        import errno
+        raise OSError(errno.EIO, f"the NetCDF library could not write the file ({exc}; a full disk?)", str(path)) from exc
 
 
 def read_result(path):

@@ -43,6 +43,26 @@ def test_round_trip_with_units_and_provenance(tmp_path):
     assert not list(tmp_path.glob(".*tmp"))
 
 
+def test_a_netcdf_write_that_fails_is_an_oserror_naming_the_result(tmp_path, monkeypatch):
+    """issue 21 item 4: the NetCDF library's failure (a full disk is 'NetCDF: HDF error', a
+    RuntimeError: a 61-line traceback from `spoutbed run`) is an OSError naming result.nc, which the
+    command line reports in one line (exit 1); the result there before is kept, no .tmp is left."""
+    import pathlib
+    import xarray as xr
+    scene = load_scene("zhao2008-slot")
+    path = results.write_result(_dataset(scene), tmp_path)
+    before = path.read_bytes()
+
+    def full(self, target, *args, **kwargs):
+        pathlib.Path(target).write_bytes(b"half")
+        raise RuntimeError("NetCDF: HDF error")
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", full)
+    with pytest.raises(OSError) as failed:
+        results.write_result(_dataset(scene), tmp_path)
+    assert failed.value.filename == str(path) and "NetCDF: HDF error" in failed.value.strerror
+    assert path.read_bytes() == before and not list(tmp_path.glob(".*tmp"))
+
+
 def test_schema_refuses_missing_or_wrong_variables():
     scene = load_scene("zhao2008-slot")
     ds = _dataset(scene)
