@@ -56,7 +56,8 @@ class CfdDem:
         g = self.gas
         self.dofs = ip.cell_dofs(g.V, g.Q, g.D0, self.n_cells)
         self.eps_dofs = ip.dof_table(eps_space, self.n_cells)
-        self.exchange = DragExchange(params.drag, gp.model, self.cell_volume, gp.rho_g, gp.mu_g)
+        self.exchange = DragExchange(params.drag, gp.model, self.cell_volume, gp.rho_g, gp.mu_g,
+                                     params.coarse_graining)
         self.force_kernel = build_force_kernel(params.forces)
         self.with_vorticity = needs_vorticity(params.forces)
         self.gas.dt.value = params.substeps * particles.dt

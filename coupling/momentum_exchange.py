@@ -15,6 +15,11 @@ and its drag term -beta_c u + (beta u_s)_c is implicit in u. Because the particl
 mean, int_c (beta_c u - (beta u_s)_c) dV = sum_{i in c} F_i exactly: the momentum the particles
 receive is the momentum the gas loses, to round-off (tests/coupling/test_momentum_exchange.py).
 The gas is planar (x, z): the y component of F_i (the particle's own y velocity) has no gas reaction.
+
+Coarse-grained (dem.coarse_graining, factor s): particle i is a parcel of diameter d_i standing for
+s^3 particles of d_i/s, and K_i = beta(eps_i, |u_c - v_i|, d_i/s, rho_g, mu_g) V_i/(1 - eps_i): the
+drag law at the particles' diameter and Reynolds number, times the parcel's volume s^3 V_p, which is
+s^3 times one particle's K (Sakai & Koshizuka 2009). Off, the kernel is the one above, unchanged.
 """
 from __future__ import annotations
 
@@ -30,14 +35,17 @@ the C_D Re laws are at their single-sphere limit to better than 1e-6."""
 _KERNELS = {}
 
 
-def exchange_kernel(drag: str, model: str):
+def exchange_kernel(drag: str, model: str, coarse_graining=None):
     """The numba function ``coefficients(cells, eps_p, u_cell, v, radius, rho_g, mu_g, out)`` that
-    writes K_i (kg/s) for the drag effect name ``drag`` and gas model "A" or "B"; compiled once."""
-    key = (drag, model)
+    writes K_i (kg/s) for the drag effect name ``drag``, gas model "A" or "B" and the coarse-graining
+    factor s (None: off, and the division by s is not compiled); compiled once per combination."""
+    key = (drag, model, None if coarse_graining is None else float(coarse_graining))
     if key in _KERNELS:
         return _KERNELS[key]
     beta = jit_law(law_for(drag))
     divide_by_eps = model == "B"
+    parcels = coarse_graining is not None
+    s = 1.0 if coarse_graining is None else float(coarse_graining)
 
     @njit(parallel=True)
     def coefficients(cells, eps_p, u_cell, v, radius, rho_g, mu_g, out):
@@ -53,7 +61,10 @@ def exchange_kernel(drag: str, model: str):
             slip = np.sqrt(sx * sx + sy * sy + sz * sz)
             d = 2.0 * radius[p]
             vol = np.pi / 6.0 * d ** 3
-            k = beta(e, slip, d, rho_g, mu_g) * vol / (1.0 - e)
+            if parcels:
+                k = beta(e, slip, d / s, rho_g, mu_g) * vol / (1.0 - e)    # dem.coarse_graining.drag_diameter
+            else:
+                k = beta(e, slip, d, rho_g, mu_g) * vol / (1.0 - e)
             if divide_by_eps:
                 k /= e
             out[p] = k
@@ -99,8 +110,8 @@ def deposit(cells, coeff, v, cell_volume, beta_out, beta_us_out):
 class DragExchange:
     """K_i, F_i and the cell fields for one drag law and gas model on cells of volume V_c."""
 
-    def __init__(self, drag: str, model: str, cell_volume, rho_g: float, mu_g: float):
-        self.kernel = exchange_kernel(drag, model)
+    def __init__(self, drag: str, model: str, cell_volume, rho_g: float, mu_g: float, coarse_graining=None):
+        self.kernel = exchange_kernel(drag, model, coarse_graining)
         self.cell_volume = np.ascontiguousarray(cell_volume, dtype=np.float64)
         self.rho_g, self.mu_g = float(rho_g), float(mu_g)
 

@@ -148,13 +148,17 @@ class CouplingParams:
     """The CFD-DEM loop (coupling.cfd_dem_loop): drag effect name (coupling.closures.drag.DRAG_LAWS),
     DEM sub-steps per gas step (the DEM step is gas dt / substeps), gas, void fraction, forces;
     cfl_max: the largest gas CFL (coupling.cfl_bound: each gas step spans the most sub-steps, at
-    most ``substeps``, that keep it; None: every gas step spans ``substeps``, unbounded)."""
+    most ``substeps``, that keep it; None: every gas step spans ``substeps``, unbounded);
+    coarse_graining: the factor s of dem.coarse_graining when the particles are parcels of s d, whose
+    drag is s^3 that of one particle of diameter d (None: off, the drag kernel of the particles' own
+    diameter)."""
     drag: str = "drag-gidaspow"
     substeps: int = 10
     gas: GasParams = GasParams()
     void_fraction: VoidFractionParams = VoidFractionParams()
     forces: InterphaseFlags = InterphaseFlags()
     cfl_max: float | None = None
+    coarse_graining: float | None = None
 
     def __post_init__(self):
         from coupling.closures.drag import DRAG_LAWS
@@ -163,3 +167,6 @@ class CouplingParams:
             _fail(self, "substeps", "must be an integer >= 1", self.substeps)
         if self.cfl_max is not None:
             _positive(self, "cfl_max")
+        if self.coarse_graining is not None:
+            from dem.coarse_graining import CoarseGraining
+            CoarseGraining(self.coarse_graining)

@@ -70,15 +70,18 @@ def _inlet_pressure(gas):
 
 
 # ----------------------------------------------------------------------------- set-ups
-def settling_sphere(diameter=100e-6, density=2500.0, drag="drag-wen-yu"):
+def settling_sphere(diameter=100e-6, density=2500.0, drag="drag-wen-yu", coarse_graining=None):
     """One sphere released at rest near the top of a closed-bottom column of still air (no inlet
     flow, no-slip walls, smoothed void fraction), moved by coupling.prescribed_particles under
     gravity and the gas forces of model A. Runs 6 relaxation times tau = v_t/g (300 gas steps of 10
     particle steps); the column is 0.3 m tall or 1.2 times the fall, whichever is more.
     Returns (loop, particles, v_t of the drag law at the particle's void fraction). The column is
     0.04 m wide and 0.01 m deep: a sphere of a fifth of that depth or more is refused (ValueError),
-    since its void fraction would be clipped and its expected velocity meaningless."""
-    if not diameter < 0.2 * SETTLING_DEPTH:
+    since its void fraction would be clipped and its expected velocity meaningless. With
+    ``coarse_graining`` s the sphere is a parcel of diameter s d standing for s^3 particles of d
+    (dem.coarse_graining), and v_t is one particle's at the parcel's void fraction."""
+    s = 1.0 if coarse_graining is None else float(coarse_graining)
+    if not s * diameter < 0.2 * SETTLING_DEPTH:
         raise ValueError(f"diameter must be below {0.2 * SETTLING_DEPTH:g} m, a fifth of the settling column's "
                          f"{SETTLING_DEPTH:g} m depth (got {diameter!r})")
     gas = GasParams(inlet_velocity=0.0, depth=SETTLING_DEPTH, wall="no-slip")
@@ -89,8 +92,8 @@ def settling_sphere(diameter=100e-6, density=2500.0, drag="drag-wen-yu"):
     gas = GasParams(inlet_velocity=0.0, depth=SETTLING_DEPTH, wall="no-slip", dt=t_run / 300)
     prm = CouplingParams(drag=drag, substeps=10, gas=gas,
                          void_fraction=VoidFractionParams(method="smoothed", filter_length=0.01, clip_min=0.3),
-                         forces=InterphaseFlags.for_model("A"))
-    particles = ExplicitParticles([[0.003, 0.005, height - 0.02]], 0.5 * diameter, density, dt=t_run / 3000)
+                         forces=InterphaseFlags.for_model("A"), coarse_graining=coarse_graining)
+    particles = ExplicitParticles([[0.003, 0.005, height - 0.02]], 0.5 * s * diameter, density, dt=t_run / 3000)
     loop = CfdDem(msh, ft, prm, particles)
     loop.run(300)
     v_t = terminal_velocity(drag, float(loop.eps_p[0]), diameter, density, gas.rho_g, gas.mu_g)

@@ -14,6 +14,7 @@ import numpy as np
 
 from dem.checkpoint import restart, save_checkpoint
 from dem.engine import Simulation
+from dem.errors import DEMError
 from dem.insertion import insert_random
 from dem.params import CoulombFriction, DEMConfig, FrictionDSHF, LinearSpringDashpot
 from dem.settle import bed_height, packing_fraction, settle
@@ -25,8 +26,10 @@ from ..driver.folder import CHECKPOINT, remove_stale_temporaries
 from ..driver.progress import Progress
 from ..driver.signals import deferred_stop
 from ..outputs import atomic
-from ..errors import SceneError
-from ..scene.dem_params import dem_laws, time_step_info
+from ..errors import RunFailed, SceneError
+from ..scene.dem_params import coarse_graining, dem_laws, parcel_diameter, time_step_info
+from ..scene.effects import for_model
+from dem.coarse_graining import parcel_count
 from .dem_walls import particle_walls
 from .settle_checkpoints import BED, REPORT, Checkpoints, kept_report, wall_before
 from ..scene.derived import bed_height_for, derived_quantities
@@ -60,7 +63,11 @@ class SettledBed:
 
 
 def particle_count(scene) -> int:
-    return int(next(d.value for d in derived_quantities(scene) if d.label == "particles"))
+    """The DEM's bodies: the scene's particles, or round(N/s^3) parcels under coarse-graining
+    (dem.coarse_graining.parcel_count)."""
+    n = int(next(d.value for d in derived_quantities(scene) if d.label == "particles"))
+    grain = coarse_graining(for_model(scene.effects, "dem"))
+    return n if grain is None else parcel_count(n, grain.factor)
 
 
 def dem_config(scene, n, walls=None, dt=None):
@@ -69,7 +76,7 @@ def dem_config(scene, n, walls=None, dt=None):
     laws = dem_laws(scene)
     if dt is not None:
         laws["dt"] = dt
-    return DEMConfig(radii=np.full(n, 0.5 * scene.particles.diameter), density=scene.particles.density,
+    return DEMConfig(radii=np.full(n, 0.5 * parcel_diameter(scene)), density=scene.particles.density,
                      walls=walls if walls is not None else particle_walls(scene), **laws)
 
 
@@ -89,11 +96,20 @@ def _inside(scene, r):
     return lambda p: np.hypot(p[:, 0], p[:, 1]) <= 0.5 * np.asarray(geo.diameter_at(p[:, 2])) - r
 
 
+def insertion_top(scene, cfg):
+    """Top of the insertion region: the height that holds the bodies' volume at INSERT_FRACTION
+    (parcels: the volume of the particles they stand for, so the same bed height), plus a diameter."""
+    r = float(cfg.radii[0])
+    same_volume = cfg.n * (2.0 * r / scene.particles.diameter) ** 3     # in particles of the scene's diameter
+    return min(bed_height_for(scene, same_volume, INSERT_FRACTION) + 2 * r, scene.geometry.height - 2 * r)
+
+
 def insert(scene, cfg, seed=0):
-    """Random non-overlapping positions filling the column from just above the inlet plane."""
-    r = 0.5 * scene.particles.diameter
+    """Random non-overlapping positions filling the column from just above the inlet plane up to
+    insertion_top."""
+    r = float(cfg.radii[0])
     g = scene.geometry
-    z_top = min(bed_height_for(scene, cfg.n, INSERT_FRACTION) + 2 * r, g.height - 2 * r)
+    z_top = insertion_top(scene, cfg)
     half = 0.5 * (g.width if g.family == "slot" else g.column_diameter)
     lo = (-half, 0.0 if g.family == "slot" else -half, r)
     hi = (half, g.depth if g.family == "slot" else half, z_top)
@@ -111,7 +127,7 @@ def cross_section_fn(scene):
 def measure(scene, sim):
     """Bed height (mean of the highest sphere tops over bins of 2 d_p) and the bulk packing fraction
     between 2 d_p above the inlet plane and 3 d_p below the surface (the loose top layer left out)."""
-    d = scene.particles.diameter
+    d = parcel_diameter(scene)
     h = bed_height(sim.x, sim.radius, 2 * d)
     window = (2 * d, h - 3 * d)
     return h, packing_fraction(sim.x, sim.radius, window[0], window[1], cross_section_fn(scene)), window
@@ -154,7 +170,11 @@ def settle_scene(scene, out_dir, seed=0, max_steps=400_000, log=print, resume=Fa
     with deferred_stop() as stop:
         kept = Checkpoints(scene, ckpt, sim, seed, stop, wall_before=before, t0=t0,
                            before_line=lambda s: bar.close(done[0], s.step_count))
-        steps, ok, ke = settle(sim, KE_SETTLED, chunk=1000, max_steps=max_steps, progress=show, between=kept)
+        try:
+            steps, ok, ke = settle(sim, KE_SETTLED, chunk=1000, max_steps=max_steps, progress=show, between=kept)
+        except DEMError as exc:     # a NaN or an escaped particle: the state is spoiled, nothing more is saved
+            bar.close(done[0], sim.step_count)
+            raise RunFailed(f"settling {out_dir}: {exc} ({kept.kept()}; no bed was written)") from None
         kept.stop_if_signalled(sim)     # a signal in the last steps
     bar.close(_decades(ke), sim.step_count)
     h, phi, window = measure(scene, sim)

@@ -83,6 +83,7 @@ def check_settled_bed(scene, state, path):
     """SceneError on --settled unless the bed is of this scene: its count (particles.count or the count
     the bed height gives), diameter and density (to 1e-9 relative), every particle inside the column's
     box; returns its content hash (bed_sha256), recorded with the run."""
+    from ..scene.dem_params import parcel_diameter
     from .dem_bed import particle_count
     p, g = scene.particles, scene.geometry
     n = state.x.shape[0] + int(state.removed)
@@ -90,8 +91,9 @@ def check_settled_bed(scene, state, path):
     rule = None
     if n != expected:
         rule = f"holds {n} particles, the scene {expected}"
-    elif not np.allclose(2.0 * state.radius, p.diameter, rtol=1e-9, atol=0.0):
-        rule = f"has particles of {2e3 * state.radius.min():.4g}-{2e3 * state.radius.max():.4g} mm, the scene {p.diameter * 1e3:g} mm"
+    elif not np.allclose(2.0 * state.radius, parcel_diameter(scene), rtol=1e-9, atol=0.0):
+        rule = (f"has particles of {2e3 * state.radius.min():.4g}-{2e3 * state.radius.max():.4g} mm, the scene "
+                f"{parcel_diameter(scene) * 1e3:g} mm")
     elif not np.allclose(state.mass / (4.0 / 3.0 * math.pi * state.radius ** 3), p.density, rtol=1e-9, atol=0.0):
         rule = f"has particles of another density than particles.density ({p.density:g} kg/m3)"
     else:

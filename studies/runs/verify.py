@@ -30,11 +30,13 @@ from ..scene.overrides import parse_override
 SUITES = ("dem", "coupling", "tfm")
 """The engines' verification modules, ``SUITE.verification``; a case is shown as ``SUITE.NAME``."""
 ADDED = {"dem": ("studies.runs.verify_dem",),
-         "coupling": ("coupling.verification_interphase", "coupling.verification_turbulence")}
+         "coupling": ("coupling.verification_interphase", "coupling.verification_turbulence",
+                      "coupling.verification_coarse_graining")}
 """Modules whose cases join a suite after the engine's own: studies.runs.verify_dem (cases on a reference
 case's bed rather than on the engine alone), coupling.verification_interphase (the optional
 interphase effects and the drag laws beyond Ergun), coupling.verification_turbulence (the gas's
-k-epsilon model, not yet coupled into either model: decaying homogeneous turbulence)."""
+k-epsilon model, not yet coupled into either model: decaying homogeneous turbulence),
+coupling.verification_coarse_graining (minimum fluidisation with parcels of s = 1, 2, 3)."""
 
 
 def _modules() -> dict:

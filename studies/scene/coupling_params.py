@@ -5,10 +5,12 @@ numerics.cfl bounds the gas CFL: each gas step spans the most DEM sub-steps, at 
 numerics.dt_gas / numerics.dt_dem, that keep it (coupling.cfl_bound).
 
 Only the effects the scene switched on are built: Saffman lift, Magnus and rotational drag stay
-off (not compiled, coupling.interphase_forces) unless the scene names them.
+off (not compiled, coupling.interphase_forces) unless the scene names them; coarse-graining, when on,
+gives the drag kernel its factor (coupling.momentum_exchange).
 """
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 
+from .dem_params import coarse_graining
 from .effect_catalog import REGISTRY
 from .effects import for_model
 from ..errors import NotAvailable, SceneError
@@ -62,6 +64,7 @@ def coupling_params(scene) -> CouplingParams:
                     degree=2 if scene.numerics.gas_element == "P2-P1" else 1)
     forces = InterphaseFlags.for_model(model, saffman="lift-saffman" in effects, magnus="magnus" in effects,
                                        rotational_drag="rotational-drag" in effects)
+    grain = coarse_graining(effects)
     return CouplingParams(drag=drag_law(effects), substeps=substeps(scene), gas=gas,
                           void_fraction=void_fraction_params(effects, scene.particles.diameter), forces=forces,
-                          cfl_max=scene.numerics.cfl)
+                          cfl_max=scene.numerics.cfl, coarse_graining=None if grain is None else grain.factor)

@@ -7,6 +7,7 @@ naming effects.EFFECT.FIELD, from the field the engine's error carries.
 """
 import math
 
+from dem import coarse_graining as cg
 from dem import params as dp
 from meshes.parameter_fields import ParameterError
 
@@ -62,22 +63,46 @@ def cohesion_law(effects, diameter):
     return None
 
 
+def coarse_graining(effects):
+    """The coarse-graining effect as a dem.coarse_graining.CoarseGraining, or None when off; an effect
+    it does not scale beside it is a SceneError naming effects.coarse-graining."""
+    if cg.CoarseGraining.effect not in effects:
+        return None
+    refused = cg.refused_combinations(effects)
+    if refused:
+        raise SceneError(f"effects.{cg.CoarseGraining.effect}", "cannot be combined with " + ", ".join(refused)
+                         + " (not scaled to parcels: dem.coarse_graining)")
+    return built(cg.CoarseGraining, **effects[cg.CoarseGraining.effect].values)
+
+
+def parcel_diameter(scene) -> float:
+    """The DEM's particle diameter: the scene's, or the parcels' s d under coarse-graining."""
+    grain = coarse_graining(for_model(scene.effects, "dem"))
+    d = scene.particles.diameter
+    return d if grain is None else cg.parcel_diameter(d, grain.factor)
+
+
 def dem_laws(scene) -> dict:
-    """Keyword arguments of dem.params.DEMConfig that come from the scene's effects and numerics."""
+    """Keyword arguments of dem.params.DEMConfig that come from the scene's effects and numerics (the
+    contact law scaled to the parcels under coarse-graining, dem.coarse_graining.scaled_contact)."""
     effects = for_model(scene.effects, "dem")
-    return dict(contact=contact_law(effects), friction=friction_law(effects), rolling=rolling_law(effects),
+    grain = coarse_graining(effects)
+    contact = contact_law(effects)
+    if grain is not None and contact is not None:
+        contact = cg.scaled_contact(contact, grain.factor, scene.particles.diameter)
+    return dict(contact=contact, friction=friction_law(effects), rolling=rolling_law(effects),
                 cohesion=cohesion_law(effects, scene.particles.diameter),
                 rotation="particle-rotation" in effects, dt=scene.numerics.dt_dem,
                 gravity=(0.0, 0.0, -9.81))
 
 
 def time_step_info(scene):
-    """The DEM layer's critical time of the scene's contact law for two equal particles and the
+    """The DEM layer's critical time of the scene's contact law for two equal particles (parcels) and the
     step as a fraction of it (dem.timestep.critical_time_step), or None without a contact law."""
     import numpy as np
     from dem.timestep import critical_time_step
     laws = dem_laws(scene)
     if laws["contact"] is None:
         return None
-    return critical_time_step(dp.DEMConfig(radii=np.full(2, 0.5 * scene.particles.diameter),
+    return critical_time_step(dp.DEMConfig(radii=np.full(2, 0.5 * parcel_diameter(scene)),
                                            density=scene.particles.density, **laws))

@@ -99,16 +99,28 @@ def derived_quantities(scene):
     rows.append(Derived("inlet cell size", spec.inlet_cell_size, "m",
                         f"inlet {inlet_size(scene)} m / inlet_cells {scene.numerics.inlet_cells}"))
     rows.append(Derived("estimated cells", estimate_cells(geometry_of(scene), spec), "-", f"{spec.kind} mesh"))
-    rows.extend(dem_step_rows(scene))
+    rows.extend(dem_step_rows(scene, count))
     return rows
 
 
-def dem_step_rows(scene):
-    """DEM contact time and the step as a fraction of it (empty when no DEM contact law is chosen)."""
-    from .dem_params import time_step_info  # the DEM layer's formula, one place
+def dem_step_rows(scene, count):
+    """DEM contact time and the step as a fraction of it (empty when no DEM contact law is chosen),
+    after the parcels' count and diameter under coarse-graining (``count``: the scene's particles)."""
+    from .dem_params import coarse_graining, time_step_info  # the DEM layer's formula, one place
+    from .effects import for_model
     info = time_step_info(scene)
     if info is None:
         return []
-    return [Derived(info.kind, info.critical, "s", "two equal particles"),
+    grain = coarse_graining(for_model(scene.effects, "dem"))
+    parcels = [] if grain is None else _parcel_rows(scene, count, grain.factor)
+    return parcels + [Derived(info.kind, info.critical, "s", "two equal parcels" if parcels else "two equal particles"),
             Derived("DEM step / " + info.kind, info.fraction, "-",
                     f"dt_dem {scene.numerics.dt_dem} s; accepted up to {info.max_fraction:g}")]
+
+
+def _parcel_rows(scene, n, s):
+    """The DEM's parcels standing for ``n`` particles under coarse-graining (dem.coarse_graining):
+    their count and diameter."""
+    from dem.coarse_graining import parcel_count
+    return [Derived("DEM parcels", parcel_count(n, s), "-", f"round(particles / s^3), s = {s:g}"),
+            Derived("parcel diameter", s * scene.particles.diameter, "m", "s d_p")]

@@ -7,6 +7,7 @@ Seeds are the four source papers: 000 Rong & Zhan (2010), 001 the Fluent TFM/DEM
 comparison of the Zhao (2008) slot bed, 002 the OpenFOAM/CFDEM comparison, 003 Vila et al.
 """
 from coupling import params as cp
+from dem import coarse_graining as cg
 from dem import params as dp
 from tfm import params as tp
 
@@ -25,6 +26,7 @@ def _groups():
         Group("rolling", "rolling resistance torque"),
         Group("rotation", "integrate particle angular velocity"),
         Group("cohesion", "attractive particle-particle forces"),
+        Group("coarse-graining", "DEM parcels standing for several particles each"),
         Group("gas-coupling", "form of the volume-averaged gas equations in CFD-DEM", required_for=DEM),
         Group("void-fraction", "particle-to-mesh void fraction in CFD-DEM", required_for=DEM),
         Group("lift", "shear lift on particles"),
@@ -103,6 +105,14 @@ def _contact():
                "Willett et al., Langmuir 16 (2000) 9396; Lian et al., J. Colloid Interface Sci. 161 "
                "(1993) 138; seed 003 (wet runs)", "liquid-bridge capillary cohesion of wet particles",
                declared_params(dp.LiquidBridge)),
+        Effect(cg.CoarseGraining.effect, "coarse-graining", DEM,
+               "parcel diameter s d for s^3 particles, N/s^3 parcels; K_linear, k_Hooke ~ s, gamma_Hooke ~ s^2, "
+               "Hertz: same E at the parcel radius; drag per parcel s^3 F(d, Re_d); void fraction from the "
+               "parcel volumes",
+               "Bierwisch et al., J. Mech. Phys. Solids 57 (2009) 10 (contact scaling); Sakai & Koshizuka, "
+               "Chem. Eng. Sci. 64 (2009) 533 (drag per parcel)",
+               "coarse-grained DEM: fewer, larger parcels with the particles' restitution, stresses and drag",
+               declared_params(cg.CoarseGraining)),
     ]
 
 

@@ -5,11 +5,12 @@ import inspect
 from types import MappingProxyType
 
 from coupling import params as cp
+from dem import coarse_graining as cg
 from dem import params as dp
 from studies.scene import effect_catalog
 from tfm import params as tp
 
-ENGINE_MODULES = (tp, dp, cp)
+ENGINE_MODULES = (tp, dp, cp, cg)
 
 
 def _field(cls, name):
