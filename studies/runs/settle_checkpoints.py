@@ -92,6 +92,7 @@ class Checkpoints:
         self.extra = {"run.model": np.asarray(SETTLE_MODEL), "bed_fingerprint": np.asarray(self.fingerprint),
                       "seed": np.int64(seed)}
         self.wall_before, self.t0 = wall_before, time.perf_counter() if t0 is None else t0
+        self.saved_step = sim.step_count if sim.step_count > 0 else None   # a resumed settling's checkpoint
 
     def wall_s(self):
         """Wall time of the whole settling so far (s), across resumes."""
@@ -99,6 +100,13 @@ class Checkpoints:
 
     def save(self, sim):
         save_checkpoint(self.path, sim, {**self.extra, "wall_s": np.float64(self.wall_s())})
+        self.saved_step = sim.step_count
+
+    def kept(self) -> str:
+        """What a failed settling leaves: the last checkpoint, or none."""
+        if self.saved_step is None:
+            return "no settling checkpoint was written"
+        return f"the last settling checkpoint ({self.path}, step {self.saved_step}) is kept"
 
     def __call__(self, sim):
         if sim.time >= self.next - WINDOW_TOL * self.interval:

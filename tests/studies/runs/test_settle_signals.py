@@ -144,3 +144,25 @@ def test_periodic_checkpoints_by_simulated_time(tmp_path, monkeypatch):
 def dem_bed_scene():
     from studies.scene.scene import load_scene
     return load_scene("zhao2008-slot", ["particles.count=400"], models=["dem"])
+
+
+def test_a_blow_up_while_settling_is_one_line_naming_the_checkpoint_kept(tmp_path, monkeypatch, capsys):
+    """issue 21 item 4: a DEM failure while settling (a NaN, an escaped particle; injected here
+    after 300 steps and one checkpoint) is one line, exit 1, naming the checkpoint kept (it was a
+    traceback); before any checkpoint, the line says none was written."""
+    from dem.errors import NonFiniteError
+
+    def blows_up(sim, *args, between=None, **kwargs):
+        sim.run(300)
+        if kept_one:
+            between.save(sim)
+        raise NonFiniteError(f"particle 7 has a non-finite velocity at step {sim.step_count}")
+    monkeypatch.setattr(dem_bed, "settle", blows_up)
+    for kept_one, words in ((True, "checkpoint.npz, step 300) is kept"), (False, "no settling checkpoint was written")):
+        out = tmp_path / f"bed-{kept_one}"
+        with pytest.raises(SystemExit) as failed:
+            main(["settle", "zhao2008-slot", *SMALL, "--out", str(out)])
+        assert str(failed.value.code).startswith("spoutbed: run failed: settling ")     # exit status 1
+        assert "particle 7 has a non-finite velocity at step 300" in str(failed.value.code)
+        assert words in str(failed.value.code) and "\n" not in str(failed.value.code)
+        assert (out / "checkpoint.npz").exists() == kept_one and not (out / "settled.npz").exists()
