@@ -28,6 +28,7 @@ checkpoint on disk kept (exit 1).
 from __future__ import annotations
 
 import math
+import os
 import pathlib
 
 import numpy as np
@@ -71,10 +72,12 @@ class _InletPressure:
 
 
 def _relative(path, out):
-    """``path`` relative to the run folder ``out`` when it lies inside it, else as given."""
-    path, out = pathlib.Path(path), pathlib.Path(out)
+    """``path`` relative to the run folder ``out`` (``settle/settled.npz`` for the bed it settled,
+    ``../settle/settled.npz`` for a sweep's shared bed), so that the record finds the bed from the run
+    whatever the working directory was; absolute when the two share no root."""
+    path, out = pathlib.Path(path).resolve(), pathlib.Path(out).resolve()
     try:
-        return str(path.resolve().relative_to(out.resolve()))
+        return os.path.relpath(path, out)
     except ValueError:
         return str(path)
 

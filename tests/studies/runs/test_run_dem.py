@@ -63,6 +63,9 @@ def test_resume_continues_from_the_checkpoint(first_run, tmp_path):
     (resumed / "checkpoint.npz").write_bytes((first_run / "checkpoint.npz").read_bytes())
     assert _run(resumed, 0.006, "--settled", settled, "--resume") == 0
     a, b = read_result(straight / "result.nc"), read_result(resumed / "result.nc")
+    # a bed outside the run folder is recorded relative to it (it was the path as given, relative to
+    # the working directory of the run, which the record does not keep)
+    assert a.attrs["settled_bed"].startswith("..") and (straight / a.attrs["settled_bed"]).samefile(settled)
     assert b.sizes["time"] == 60
     assert np.array_equal(a["time"].values[:40], b["time"].values[:40])
     for name in ("pressure_drop", "particle_kinetic_energy"):
