@@ -20,7 +20,7 @@ keeps the bed keys it was settled for: a later sweep into DIR that asks for othe
 
 Outputs in DIR, rewritten after every run (so they describe an interrupted sweep too):
 - ``sweep.csv``: the index, one row per run: name, model, the varied keys, status (finished, failed,
-  not run), exit code, wall time [s], wall time per simulated second [s/s], cells, particles, folder, log.
+  interrupted: stopped at its checkpoint by SIGINT/SIGTERM, not run), exit code, wall time [s], wall time per simulated second [s/s], cells, particles, folder, log.
 - ``sweep.nc`` (at the end, when at least one run finished): the finished results combined along a
   ``run`` dimension (fields and series outer-joined on their coordinates), with per-run variables
   ``model``, one per varied key (dots as underscores, e.g. ``numerics_mesh_ratio``), ``wall_s`` [s],
@@ -60,6 +60,7 @@ from ..scene.scene_text import resolved_toml
 from ..scene.schema import describe
 
 INDEX, COMBINED, LOGS, SETTLE = "sweep.csv", "sweep.nc", "logs", "settle"
+INTERRUPTED = (128 + signal.SIGINT, 128 + signal.SIGTERM)   # exit codes of a run stopped at its checkpoint by a signal
 BED_SCENE = "bed-scene.json"   # in DIR/settle: the bed keys of the scene the shared bed was settled for
 
 
@@ -88,7 +89,7 @@ class Job:
 @dataclass
 class Outcome:
     job: Job
-    status: str = "not run"  # finished, failed, not run
+    status: str = "not run"  # finished, failed, interrupted (exit 130/143: at its checkpoint), not run
     code: int | None = None
     cost: dict = field(default_factory=dict)
 
@@ -257,7 +258,7 @@ def _execute(job, scene, overrides, runner, log_dir, settled=None):
     t0 = time.perf_counter()
     code = runner(job, job.argv(scene, overrides, settled), log_dir / f"{job.name}.log")
     finished = runs.is_finished(job.out)
-    status = "finished" if finished and code == 0 else "failed"
+    status = "finished" if finished and code == 0 else "interrupted" if code in INTERRUPTED else "failed"
     return Outcome(job, status, code, _read_cost(job) if finished else {}), time.perf_counter() - t0
 
 

@@ -206,7 +206,7 @@ def test_no_queued_run_starts_after_a_signal(tmp_path):
         sweep.run_sweep(jobs, SCENE, [], tmp_path, n_jobs=1, runner=runner, log=lambda m: None)
     assert exc.value.code == 143 and calls == [jobs[0].name]
     index = (tmp_path / sweep.INDEX).read_text()
-    assert index.count(",failed,143,") == 1 and index.count(",not run,") == 3
+    assert index.count(",interrupted,143,") == 1 and index.count(",not run,") == 3
     assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
 
 

@@ -185,7 +185,7 @@ def test_sigterm_to_a_dask_sweep_stops_its_runs_at_their_checkpoints(tmp_path):
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 143, err
-    assert all(",failed,143," in row for row in (out / sweep.INDEX).read_text().splitlines()[1:])
+    assert all(",interrupted,143," in row for row in (out / sweep.INDEX).read_text().splitlines()[1:])
     for r in runs:
         assert not (r / ".lock").exists() and not (r / "result.nc").exists() and (r / "checkpoint.npz").exists()
         assert "spoutbed: interrupted (SIGTERM)" in (out / sweep.LOGS / f"{r.name}.log").read_text()
