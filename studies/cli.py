@@ -52,7 +52,9 @@ def build_parser():
     p = sub.add_parser("settle", help="insert and settle the scene's DEM bed; report bed height and packing")
     _scene_args(p, out=True)
     p.add_argument("--seed", type=int, default=0, help="seed of the random insertion")
-    p.add_argument("--resume", action="store_true", help="continue from DIR/checkpoint.npz")
+    p.add_argument("--resume", action="store_true", help="continue from DIR/checkpoint.npz (the same bed keys and "
+                   "--seed only; written every outputs.checkpoint_interval and on SIGINT/SIGTERM), or keep a "
+                   "finished bed")
     p = sub.add_parser("verify", help="run verification cases against analytic results")
     p.add_argument("cases", nargs="*", metavar="CASE", help="case names (default: all); see --list")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
