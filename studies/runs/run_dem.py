@@ -112,6 +112,17 @@ def check_settled_bed(scene, state, path):
     return bed_sha256(path)
 
 
+def read_settled_bed(path):
+    """The particle state of settled bed ``path``; SceneError on --settled when it is not one (another
+    format, a truncated file, a checkpoint of the gas model)."""
+    from dem.checkpoint import load_checkpoint
+    try:
+        return load_checkpoint(path)[0]
+    except Exception as exc:      # a zip without the DEM's arrays, not a zip, truncated: all the same to the user
+        raise SceneError("--settled", f"must be a settled bed (settled.npz of `spoutbed settle`); it cannot be read "
+                         f"as one ({type(exc).__name__}: {exc})", str(path)) from None
+
+
 def bed_sha256(path) -> str:
     """The content hash a run records of the bed it starts from: sha256 of the file, first 16 hex digits."""
     import hashlib
@@ -199,10 +210,10 @@ class CfdDemRun:
         if restart is not None:
             check_resumed_bed(self.settled, load_extra(restart))
         start = restart if restart is not None else _settled_bed(scene, self.out, self.settled, log)
-        bundle = build_mesh(geometry_of(scene), mesh_spec_of(scene))
-        state, _ = load_checkpoint(start)
+        state = load_checkpoint(start)[0] if restart is not None else read_settled_bed(start)
         if restart is None:
             self.bed_hash = check_settled_bed(scene, state, start)
+        bundle = build_mesh(geometry_of(scene), mesh_spec_of(scene))
         from .dem_walls import particle_walls
         walls = particle_walls(scene, bundle if mesh_spec_of(scene).kind != "axisymmetric" else None)
         sim = self.sim = restart_dem(dem_config(scene, state.x.shape[0], walls=walls), start)   # one mesh per run

@@ -106,6 +106,23 @@ def test_resume_with_another_settled_bed_is_refused(first_run, tmp_path, capsys)
     assert sorted(p.name for p in other.iterdir()) == ["checkpoint.npz"]
 
 
+@pytest.mark.parametrize("content", [b"not a bed\n", "npz of other arrays"], ids=["garbage", "other-arrays"])
+def test_a_settled_file_that_is_no_bed_is_refused(tmp_path, capsys, content):
+    """issue 21 item 4: a --settled file that is not a settled bed (not a zip; a zip of other
+    arrays, as a TFM checkpoint is) is one line naming --settled, exit 2, nothing written (it was a
+    31-line traceback, exit 1)."""
+    bed = tmp_path / "bed.npz"
+    if isinstance(content, bytes):
+        bed.write_bytes(content)
+    else:
+        np.savez(bed, alpha_s=np.zeros(4))
+    out = tmp_path / "run"
+    assert _run(out, 0.002, "--settled", str(bed)) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("spoutbed: error: --settled: must be a settled bed")
+    assert not out.exists()
+
+
 def test_empty_averaging_window_is_refused(tmp_path, capsys):
     out = tmp_path / "run"
     assert main(["run", "zhao2008-slot", "--model", "dem", "--out", str(out), "--set", "numerics.end_time=0.5",
