@@ -63,14 +63,15 @@ def settled_bed(scene, settled=None, log=print):
 def build(scene, bed):
     """(CfdDem loop, Simulation) of the scene from the settled bed, as studies.runs.run_dem builds them."""
     from coupling.cfd_dem_loop import CfdDem
-    from dem.checkpoint import load_checkpoint
     from dem.checkpoint import restart as restart_dem
     from meshes.build import build_mesh
     from studies.scene.coupling_params import coupling_params
     from studies.runs.dem_bed import dem_config
     from studies.scene.meshing import geometry_of, mesh_spec_of
+    from studies.runs.run_dem import check_settled_bed, read_settled_bed
+    state = read_settled_bed(bed)           # --settled must be a settled bed of this scene (one line, exit 2)
+    check_settled_bed(scene, state, bed)
     bundle = build_mesh(geometry_of(scene), mesh_spec_of(scene))
-    state, _ = load_checkpoint(bed)
     sim = restart_dem(dem_config(scene, state.x.shape[0]), bed)
     sim.time, sim.step_count = 0.0, 0
     return CfdDem(bundle.mesh, bundle.facet_tags, coupling_params(scene), sim), sim
