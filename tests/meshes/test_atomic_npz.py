@@ -43,3 +43,17 @@ def test_a_full_disk_midway_keeps_the_old_file_and_prints_nothing_more(tmp_path,
     gc.collect()
     assert unraisable == []
     assert path.read_bytes() == before and sorted(p.name for p in tmp_path.iterdir()) == ["c.npz"]
+
+
+def test_a_file_that_cannot_be_created_is_named_not_its_temporary_name(tmp_path, monkeypatch):
+    """A read-only or full disk met when the temporary file is created: the OSError names the
+    target (`spoutbed report --out` on a read-only file system named '.r.html-9bexf8hg.tmp')."""
+    import tempfile
+
+    def read_only(*args, **kwargs):
+        raise OSError(errno.EROFS, "Read-only file system", str(tmp_path / ".r.html-9bexf8hg.tmp"))
+    monkeypatch.setattr(tempfile, "mkstemp", read_only)
+    with pytest.raises(OSError) as failed:
+        with atomic.atomic_path(tmp_path / "r.html"):
+            pytest.fail("no temporary file should be given")
+    assert failed.value.errno == errno.EROFS and failed.value.filename == str(tmp_path / "r.html")
