@@ -229,6 +229,9 @@ def shared_bed(todo, scene, overrides, out, runner, log):
         argv.append("--resume")
     t0 = time.perf_counter()
     code = runner(job, argv, pathlib.Path(out) / LOGS / f"{SETTLE}.log")
+    if code in INTERRUPTED:
+        log(f"{SETTLE}: interrupted at its checkpoint (exit {code}); the same command resumes it")
+        return None
     if code != 0 or not bed.exists():
         log(f"{SETTLE}: failed (exit {code}), see {LOGS}/{SETTLE}.log; each CFD-DEM run settles its own bed")
         return None

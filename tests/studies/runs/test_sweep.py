@@ -184,6 +184,37 @@ def test_the_dem_runs_of_a_mesh_sweep_share_one_settled_bed(tmp_path):
     assert not hasattr(own, "settles") and not any("--settled" in argv for _, argv in own.calls)
 
 
+def test_a_shared_settle_interrupted_is_said_so_and_resumed(tmp_path):
+    """SIGTERM while the sweep settles its shared bed: the settle stops at its checkpoint (exit 143),
+    the sweep says so (it said 'failed ...; each CFD-DEM run settles its own bed'), starts no run
+    and exits 143; the same command settles again with --resume."""
+    import os
+    import signal
+    import time
+    lines, runs = [], []
+
+    def interrupted_settle(job, argv, log_path):
+        if argv[0] != "settle":
+            runs.append(job.name)
+            return 0
+        job.out.mkdir(parents=True, exist_ok=True)
+        (job.out / "checkpoint.npz").write_bytes(b"settling")
+        os.kill(os.getpid(), signal.SIGTERM)       # the sweep's handler takes it (and would pass it on)
+        deadline = time.time() + 10
+        while not sweep.STOPPING.is_set() and time.time() < deadline:
+            time.sleep(0.01)
+        return 143
+    jobs = sweep.plan(SCENE, [], sweep.parse_vary(VARY), ["dem"], tmp_path)
+    with pytest.raises(SystemExit) as exc:
+        sweep.run_sweep(jobs, SCENE, [], tmp_path, runner=interrupted_settle, log=lines.append)
+    assert exc.value.code == 143 and runs == []
+    assert "settle: interrupted at its checkpoint (exit 143); the same command resumes it" in lines
+    assert not any("each CFD-DEM run settles its own bed" in line for line in lines)
+    again = FakeRunner()
+    sweep.run_sweep(jobs, SCENE, [], tmp_path, runner=again, log=lambda m: None)
+    assert again.settles == [["settle", SCENE, "--out", str(tmp_path / "settle"), "--resume"]]
+
+
 def test_no_queued_run_starts_after_a_signal(tmp_path):
     """issue 21: SIGTERM while the first of four runs (one at a time) is running: the run gets it and
     stops (exit 143); the pool thread that takes the next job off the queue before the sweep can
