@@ -51,7 +51,7 @@ def coarse_grained_bed(factor=1.0, diameter=1e-3, density=2500.0, drag="drag-gid
     ``holds`` s, in a column ``width_d`` d wide and ``depth_d`` d deep. Returns a dict: u (m/s) and dp (Pa) per hold (dp the mean over the hold's second
     half), its standard error from 4 batches, the buoyant bed weight per area (Pa), the void fraction of
     the gas cells inside the settled bed (the two cell rows above the plate), parcels, parcel mass,
-    DEM sub-steps, wall time (s) of the coupled run (the settling included)."""
+    DEM sub-steps, wall and CPU time (s) of the coupled run (the settling included)."""
     from coupling.cfd_dem_loop import CfdDem
     from coupling.closures.fluidisation import ergun_minimum_fluidisation
     from coupling.verification import _inlet_pressure
@@ -88,14 +88,14 @@ def coarse_grained_bed(factor=1.0, diameter=1e-3, density=2500.0, drag="drag-gid
     steps = int(round(t_end / gas.dt))
     times, dp, count = np.empty(steps), np.empty(steps), np.empty(steps, dtype=int)
     eps_bed = math.nan
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for k in range(steps):
         loop.step()
         times[k], count[k] = loop.gas.time, sim.n
         dp[k] = _inlet_pressure(loop.gas) - gas.rho_g * gas.gravity * height
         if math.isnan(eps_bed) and times[k] >= SETTLE_TIME - 0.5 * gas.dt:
             eps_bed = _bed_void_fraction(loop, plate, 6 * d)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     means, errors = [], []
     for start, end in windows:
         sel = dp[(times > 0.5 * (start + end)) & (times <= end + 1e-9)]
@@ -104,7 +104,7 @@ def coarse_grained_bed(factor=1.0, diameter=1e-3, density=2500.0, drag="drag-gid
     weight = float(count[-1] * mass * (1.0 - air.rho_g / density) * GRAVITY / (width * depth))
     return {"u": np.asarray(levels) * u_ref, "dp": np.array(means), "dp_se": np.array(errors), "weight": weight,
             "eps_bed": eps_bed, "parcels": n, "particles": particles, "thrown_out": int(n - count[-1]),
-            "substeps": substeps, "wall_s": wall, "u_ref": u_ref}
+            "substeps": substeps, "wall_s": wall, "cpu_s": cpu, "u_ref": u_ref}
 
 
 def _bed_void_fraction(loop, plate, cell_height):
@@ -144,7 +144,7 @@ def coarse_graining_fluidisation(factors=(1.0, 2.0, 3.0), diameter=1e-3, density
         note = (f"s = {s:g}, column {width_d:g} d x {depth_d:g} d ({width_d / s:.0f} x {depth_d / s:.0f} parcels): "
                 f"{r['parcels']} parcels of {s * diameter * 1e3:g} mm for {r['particles']} particles "
                 f"({r['thrown_out']} thrown out), {r['substeps']} DEM steps per 1 ms gas step, wall "
-                f"{r['wall_s']:.1f} s; dp {', '.join(f'{p:.1f}+-{e:.1f}' for p, e in zip(r['dp'], r['dp_se']))} Pa at "
+                f"{r['wall_s']:.1f} s, CPU {r['cpu_s']:.1f} s; dp {', '.join(f'{p:.1f}+-{e:.1f}' for p, e in zip(r['dp'], r['dp_se']))} Pa at "
                 f"U {', '.join(f'{u:.4f}' for u in r['u'])} m/s; fixed bed dp = {fit.a:.5g} U + {fit.b:.5g} U^2 on "
                 f"{fit.split} points; bed void fraction {r['eps_bed']:.4f}; {drag}, model {model}")
         records.append(record(f"plateau dp / bed weight, s = {s:g}", fit.plateau / r["weight"], 1.0, "-",
@@ -154,9 +154,9 @@ def coarse_graining_fluidisation(factors=(1.0, 2.0, 3.0), diameter=1e-3, density
         records.append(record(f"U_mf vs Wen-Yu, s = {s:g}", fit.u_mf, u_wen_yu, "m/s",
                               note + "; expected: Wen & Yu (1966)", tolerance=0.1))
         if s != base:
-            ratio = runs[base]["wall_s"] / r["wall_s"]
+            ratio = runs[base]["cpu_s"] / r["cpu_s"]
             records.append(record(f"U_mf, s = {s:g} vs s = {base:g}", fit.u_mf, fits[base].u_mf, "m/s",
-                                  note + f"; wall time {ratio:.2f}x less than s = {base:g}; expected: s = {base:g}",
+                                  note + f"; CPU time {ratio:.2f}x less than s = {base:g}; expected: s = {base:g}",
                                   tolerance=0.05))
             records.append(record(f"plateau dp, s = {s:g} vs s = {base:g}", fit.plateau, fits[base].plateau, "Pa",
                                   note + f"; expected: s = {base:g}", tolerance=0.05))

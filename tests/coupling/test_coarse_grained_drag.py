@@ -73,3 +73,14 @@ def test_settling_at_s_one_is_bit_identical_to_the_effect_off(settled):
     (l0, p0, _), (l1, p1, _) = settled[None], settled[1.0]
     assert np.array_equal(p0.x, p1.x) and np.array_equal(p0.v, p1.v)
     assert np.array_equal(l0.gas.u.x.array, l1.gas.u.x.array) and np.array_equal(l0.gas.p.x.array, l1.gas.p.x.array)
+
+
+def test_staircase_of_the_fluidisation_case():
+    """coupling.verification_coarse_graining's inlet staircase: still gas while the bed settles, then each
+    level after a 0.02 s ramp, held; the averaging windows start after the ramps."""
+    from coupling.boundary.inlet_schedule import check_schedule
+    from coupling.verification_coarse_graining import _staircase
+    points, windows = _staircase((0.5, 1.5), (0.1, 0.5), settle=0.25)
+    assert points == ((0.0, 0.0), (0.25, 0.0), (0.27, 0.5), (0.35, 0.5), (0.37, 1.5), (0.85, 1.5))
+    assert windows == [(0.27, 0.35), (0.37, 0.85)]
+    assert check_schedule(points) == ""
