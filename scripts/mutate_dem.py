@@ -66,7 +66,7 @@ TARGETS = [
       coefficients=(("s = -mag / vt", "s = mag / vt", "force sign flipped"),
                     ("s = -mag / vt", "s = -0.5 * mag / vt", "force halved"))),
     T("dem/params.py", "LiquidBridge.rupture_distance",
-      coefficients=(("0.5 * self.contact_angle", "0.25 * self.contact_angle", "theta/2 halved"),)),
+      coefficients=(("0.5 * self.theta", "0.25 * self.theta", "theta/2 halved"),)),
     T("dem/rolling_friction.py", "rolling_torque", returns=False,
       coefficients=(("mag = mu_r * r_eff * abs(fn)", "mag = 0.5 * mu_r * r_eff * abs(fn)", "torque halved"),
                     ("s = -mag / wm", "s = mag / wm", "torque sign flipped"))),
