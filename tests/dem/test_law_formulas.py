@@ -11,7 +11,8 @@ from dem.engine import Simulation
 from dem.params import DEMConfig, FrictionDSHF, LinearSpringDashpot, LiquidBridge, Walls
 from dem.walls import plane
 
-GAMMA, THETA, VOLUME = 0.072, math.radians(20.0), 2e-12
+GAMMA, THETA_DEG, VOLUME = 0.072, 20.0, 2e-12   # the engine takes the contact angle in degrees
+THETA = math.radians(THETA_DEG)                  # the formulas below, in radians
 
 
 def willett(s, r1, r2):
@@ -25,7 +26,7 @@ def willett(s, r1, r2):
 def _wet_pair(r1, r2, speed=0.2, dt=1e-6):
     law = LinearSpringDashpot(1000.0, 0.9)
     cfg = DEMConfig(radii=np.array([r1, r2]), density=2380.0, contact=law, dt=dt, gravity=(0, 0, 0),
-                    cohesion=LiquidBridge(GAMMA, THETA, VOLUME),
+                    cohesion=LiquidBridge(GAMMA, THETA_DEG, VOLUME),
                     walls=Walls(domain_min=(-1, -1, -1), domain_max=(1, 1, 1)))
     x = np.array([[0.0, 0, 0], [r1 + r2 - 1e-8, 0, 0]])
     return Simulation(cfg, x, np.array([[-speed, 0, 0], [speed, 0, 0]]))
