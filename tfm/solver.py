@@ -137,6 +137,26 @@ NEWTON_BLOCK_ATOL = 1e-10
 a converged step leaves no block with a residual above 1e-10 of one term of its equation per row
 (1e-8 left a resumed run 2.8e-8 away from the straight one, tests/studies/runs/test_run_tfm.py)."""
 
+LINE_SEARCHES = ("bt", "basic")
+"""PETSc line searches of the Newton step: backtracking (bt) first, full steps (basic) when it
+fails. A step starts with the one that converged the last step; the other is tried, with fresh
+factorisations, before dt is cut. The Jacobian is that of the step's residual with some coefficients
+held at the old state (g0 and beta in the implicit Theta, the limited slopes of the solids fraction),
+so its direction need not decrease ||F||, and which search converges depends on the flow
+(zhao2008-slot at d_m/d_p = 5, 0.06 s, CPU time of one process, 2026-12-23):
+
+- the packed bed under a weak jet (15 % of the inlet velocity): bt rejected the first direction of
+  45 steps (SNES DIVERGED_LINE_SEARCH at iteration 0), each rejection cut dt: 345 steps, 119 LU,
+  50 s; full steps converge in 2 iterations: 120 steps, no cut, 24 LU, 13 s;
+- the packed start under the full jet: full steps failed (NaN states) 157 times in 150 steps, bt
+  does not (150 steps, 7 cuts, 64 LU, 24 s with bt alone)."""
+
+SEARCH_BACKOFF = 500
+"""Accepted steps after the other line search failed its try before it is tried again: at the
+packed start under the full jet each try of full steps costs about four LU factorisations and fails
+(with a backoff of 50 steps the first 0.06 s took 85 LU against 64 with backtracking alone); 500
+steps are 0.25 s at the scene's dt, shorter than a hold of `spoutbed spouting`."""
+
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton
 residual (right preconditioning). A fresh MUMPS factorisation alone solves to 2e-6..3e-7 (measured
@@ -316,7 +336,12 @@ class TFMSolver:
         comm, tdim = mesh.comm, mesh.topology.dim
         area = comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ufl.dx(domain=mesh))), op=MPI.SUM)
         self._mean_cell_area = area / comm.allreduce(mesh.topology.index_map(tdim).size_local, op=MPI.SUM)
-        self._snes = self._make_snes(newton_rtol, newton_atol, newton_max_it)
+        self._newton_settings = (newton_rtol, newton_atol, newton_max_it)
+        self._snes_of = {LINE_SEARCHES[0]: self._make_snes(*self._newton_settings, line_search=LINE_SEARCHES[0])}
+        self._snes = self._active = self._snes_of[LINE_SEARCHES[0]]
+        self.line_search = LINE_SEARCHES[0]
+        self.line_search_switches = 0
+        self._accepted_total, self._search_failed_at = 0, {}
         if self.transported_theta:
             self.granular_energy = GranularEnergyStep(self.w, self.w_n, self.theta, self.c, params.closures,
                                               params.closures.granular_temperature, params.solids_wall, ds,
@@ -456,7 +481,9 @@ class TFMSolver:
         g0 = radial_distribution_lun(a, c.alpha_max)
         return k_g, solids_sink_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, wall.specularity, gap)
 
-    def _make_snes(self, rtol, atol, max_it):
+    def _make_snes(self, rtol, atol, max_it, line_search):
+        """Newton (PETSc newtonls) with the given line search on the coupled residual, its Jacobian
+        into the problem's matrix A, LU (MUMPS) of a copy P as GMRES's preconditioner."""
         snes = PETSc.SNES().create(self.mesh.comm)
         b = create_vector(self._problem.L)
         A, P = self._problem.matrices()
@@ -466,7 +493,7 @@ class TFMSolver:
         snes.setOptionsPrefix(prefix)
         opts = PETSc.Options()
         opts[f"{prefix}snes_type"] = "newtonls"
-        opts[f"{prefix}snes_linesearch_type"] = "bt"
+        opts[f"{prefix}snes_linesearch_type"] = line_search
         snes.setFromOptions()
         snes.setTolerances(rtol=rtol, atol=atol, stol=1e-14, max_it=max_it)
         self.convergence = BlockConvergence(self.mesh.comm, self._block_rows(), self._block_scales,
@@ -509,7 +536,7 @@ class TFMSolver:
     def _refresh_factor(self):
         """True when the preconditioner should be refactorised from the current Jacobian (first use,
         after a failed or slow linear solve); otherwise the old factorisation stays."""
-        ksp = self._snes.getKSP()
+        ksp = self._active.getKSP()
         if self._refactor or self._always_refactor or ksp.getIterationNumber() > REFACTOR_AFTER \
                 or ksp.getConvergedReason() < 0:
             self._refactor = False
@@ -592,11 +619,15 @@ class TFMSolver:
         self.w.x.array[:] = self.w_n.x.array
 
     def state_arrays(self):
-        """The solver state as plain arrays (checkpoint): local dofs of w_n and Theta, t, dt and the
-        count of accepted steps since the last cut (when dt grows back), so a restart steps as the run did."""
+        """The solver state as plain arrays (checkpoint): local dofs of w_n and Theta, t, dt, the
+        count of accepted steps since the last cut (when dt grows back) and the line search's state
+        (the one in use, when the other last failed), so a restart steps as the run did."""
         return {"w": self.w_n.x.array.copy(), "theta": self.theta.x.array.copy(),
                 "t": np.array(self.t), "dt": np.array(self.dt), "accepted_in_row": np.array(self._accepted_in_row),
                 "negatives_removed": np.array(self.positivity.removed),
+                "line_search": np.array(LINE_SEARCHES.index(self.line_search)),
+                "accepted_total": np.array(self._accepted_total),
+                "search_failed_at": np.array([self._search_failed_at.get(n, -SEARCH_BACKOFF) for n in LINE_SEARCHES]),
                 **({} if self.turbulence is None else
                    {f"turbulence_{k}": v for k, v in self.turbulence.state().items()})}
 
@@ -611,6 +642,10 @@ class TFMSolver:
         self.t, self.dt = float(arrays["t"]), float(arrays["dt"])
         self._accepted_in_row = int(arrays.get("accepted_in_row", 0))
         self.positivity.removed = float(arrays.get("negatives_removed", 0.0))
+        self.line_search = LINE_SEARCHES[int(arrays.get("line_search", 0))]
+        self._accepted_total = int(arrays.get("accepted_total", 0))
+        failed = arrays.get("search_failed_at", [-SEARCH_BACKOFF] * len(LINE_SEARCHES))
+        self._search_failed_at = {n: int(v) for n, v in zip(LINE_SEARCHES, failed)}
         if self.turbulence is not None:
             if "turbulence_k" not in arrays:
                 raise ValueError("checkpoint has no k and epsilon of the gas, this solver runs the k-epsilon model")
@@ -625,32 +660,52 @@ class TFMSolver:
         self._inlet_value.x.array[:] = scale * self.params.inlet.velocity_at(t) * self._inlet_plug.x.array
 
     def _newton(self):
-        """Solve F(w) = 0 from the old state; (converged, iterations, reason). A solve that failed
-        with old factorisations is retried once from the old state, refactorising at every iterate."""
+        """Solve F(w) = 0 from the old state; (converged, iterations, reason). The step starts with
+        the line search that converged the last step (LINE_SEARCHES); a solve that failed with old
+        factorisations is retried once from the old state, refactorising at every iterate; one that
+        still failed is retried once with the other line search before the caller cuts dt (unless
+        that one failed its try fewer than SEARCH_BACKOFF accepted steps ago), and that search is
+        kept when it converges."""
         self._stale_used = False
-        result = self._newton_once()
+        snes = self._snes_of[self.line_search]
+        result = self._newton_once(snes)
         if not result[0] and self._stale_used:
-            self._always_refactor = True
-            try:
-                result = self._newton_once()
-            finally:
-                self._always_refactor = False
+            result = self._refactoring(snes)
+        other = next(name for name in LINE_SEARCHES if name != self.line_search)
+        if not result[0] and self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF:
+            if other not in self._snes_of:
+                self._snes_of[other] = self._make_snes(*self._newton_settings, line_search=other)
+            retried = self._refactoring(self._snes_of[other])
+            if retried[0]:
+                self.line_search, result = other, retried
+                self.line_search_switches += 1
+            else:
+                self._search_failed_at[other] = self._accepted_total
         return result
 
-    def _newton_once(self):
+    def _refactoring(self, snes):
+        """_newton_once with a fresh factorisation at every Newton iterate."""
+        self._always_refactor = True
+        try:
+            return self._newton_once(snes)
+        finally:
+            self._always_refactor = False
+
+    def _newton_once(self, snes):
+        self._active = snes
         self.w.x.array[:] = self.w_n.x.array
         set_bc(self.w.vector, self.bcs)
         self.w.x.scatter_forward()
         try:
-            self._snes.solve(None, self.w.vector)
+            snes.solve(None, self.w.vector)
         except PETSc.Error as exc:  # a failed factorisation
-            return False, self._snes.getIterationNumber(), f"PETSc error {exc}"
+            return False, snes.getIterationNumber(), f"PETSc error {exc}"
         self.w.x.scatter_forward()
-        reason = self._snes.getConvergedReason()
-        ksp_reason = self._snes.getKSP().getConvergedReason()
+        reason = snes.getConvergedReason()
+        ksp_reason = snes.getKSP().getConvergedReason()
         if reason <= 0:
-            return False, self._snes.getIterationNumber(), f"SNES reason {reason} (KSP reason {ksp_reason})"
-        return True, self._snes.getIterationNumber(), "converged"
+            return False, snes.getIterationNumber(), f"SNES reason {reason} (KSP reason {ksp_reason})"
+        return True, snes.getIterationNumber(), "converged"
 
     def _bounds_violation(self):
         """None if the trial state is finite and 0 <= alpha_s <= alpha_max (to BOUND_TOL), else why."""
@@ -728,6 +783,7 @@ class TFMSolver:
         if self.turbulence is not None:  # k, eps and mu_t with the accepted gas velocity
             self.turbulence.step(dt, self.t)
         self._accepted_in_row += 1
+        self._accepted_total += 1
         self.dt = dt
         if cuts == 0 and self._accepted_in_row >= GROW_AFTER and dt < self.params.time.dt:
             self.dt = min(2.0 * dt, self.params.time.dt)

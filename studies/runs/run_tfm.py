@@ -236,6 +236,7 @@ class TFMRun:
             dt_mean_s=float(np.mean(dts)) if steps else None, dt_smallest_used_s=float(np.min(dts)) if steps else None,
             newton_iterations=int(np.sum(newton)), newton_per_step=float(np.mean(newton)) if steps else None,
             dt_cuts=int(np.sum(cuts)), lu_factorisations=int(solver.factorisations),
+            line_search_switches=int(solver.line_search_switches), line_search_last=solver.line_search,
             wall_split_s={k: round(v, 3) for k, v in self.timing.items()},
             solids_volume_m2_per_m=self.tfm_result.solids_balance(),
             alpha_s_negatives_removed_m2_per_m=float(solver.positivity.removed),
