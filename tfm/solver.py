@@ -152,10 +152,10 @@ so its direction need not decrease ||F||, and which search converges depends on 
   does not (150 steps, 7 cuts, 64 LU, 24 s with bt alone)."""
 
 SEARCH_BACKOFF = 500
-"""Accepted steps after the other line search failed its try before it is tried again: at the
-packed start under the full jet each try of full steps costs about four LU factorisations and fails
-(with a backoff of 50 steps the first 0.06 s took 85 LU against 64 with backtracking alone); 500
-steps are 0.25 s at the scene's dt, shorter than a hold of `spoutbed spouting`."""
+"""Accepted steps after the other line search failed its try before it is tried again. A try
+refactorises at every Newton iterate: at the packed start under the full jet the one failed try of
+full steps cost 21 LU factorisations (the first 0.06 s took 85 LU against 64 with backtracking
+alone). 500 steps are 0.25 s at the scene's dt, shorter than a hold of `spoutbed spouting`."""
 
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton
