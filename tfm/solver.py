@@ -667,21 +667,25 @@ class TFMSolver:
         that one failed its try fewer than SEARCH_BACKOFF accepted steps ago), and that search is
         kept when it converges."""
         self._stale_used = False
-        snes = self._snes_of[self.line_search]
+        snes = self._snes_with(self.line_search)
         result = self._newton_once(snes)
         if not result[0] and self._stale_used:
             result = self._refactoring(snes)
         other = next(name for name in LINE_SEARCHES if name != self.line_search)
         if not result[0] and self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF:
-            if other not in self._snes_of:
-                self._snes_of[other] = self._make_snes(*self._newton_settings, line_search=other)
-            retried = self._refactoring(self._snes_of[other])
+            retried = self._refactoring(self._snes_with(other))
             if retried[0]:
                 self.line_search, result = other, retried
                 self.line_search_switches += 1
             else:
                 self._search_failed_at[other] = self._accepted_total
         return result
+
+    def _snes_with(self, line_search):
+        """The Newton solver of that line search, made at its first use (a run may resume in either)."""
+        if line_search not in self._snes_of:
+            self._snes_of[line_search] = self._make_snes(*self._newton_settings, line_search=line_search)
+        return self._snes_of[line_search]
 
     def _refactoring(self, snes):
         """_newton_once with a fresh factorisation at every Newton iterate."""

@@ -64,3 +64,21 @@ def test_the_line_search_state_is_checkpointed(stepped):
     both.load_state(arrays)
     assert (both.line_search, both._accepted_total, both._search_failed_at.get("bt", -tfm_solver.SEARCH_BACKOFF)) == \
         (kept[0], kept[1], kept[2].get("bt", -tfm_solver.SEARCH_BACKOFF))
+
+
+def test_a_run_resumed_with_full_steps_steps_on():
+    """A checkpoint taken while full steps were in use loads into a fresh solver, which has made
+    only the backtracking solver, and steps on (the Newton solver of the other search is made at
+    its first use)."""
+    first = _solver()
+    for _ in range(4):
+        first.step()
+    assert first.line_search == "basic"
+    arrays = first.state_arrays()
+    resumed = _solver()
+    resumed.load_state(arrays)
+    assert resumed.line_search == "basic"
+    report = resumed.step()
+    first_report = first.step()
+    assert report.t == pytest.approx(first_report.t, rel=1e-14)
+    assert np.max(np.abs(resumed.w.x.array - first.w.x.array)) <= 1e-8 * np.max(np.abs(first.w.x.array))
