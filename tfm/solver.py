@@ -152,7 +152,10 @@ so its direction need not decrease ||F||, and which search converges depends on 
   does not (150 steps, 7 cuts, 64 LU, 24 s with bt alone)."""
 
 SEARCH_BACKOFF = 500
-"""Accepted steps after the other line search failed its try before it is tried again. A try
+"""Accepted steps after the other line search failed its try before it is tried again at a step's
+first dt (after a cut of dt it is always tried: at t = 1.283 s of the zhao2008-slot staircase,
+0.2 of the inlet velocity, full steps failed down to the floor dt where backtracking went on at half
+the dt). A try
 refactorises at every Newton iterate: at the packed start under the full jet the one failed try of
 full steps cost 21 LU factorisations (the first 0.06 s took 85 LU against 64 with backtracking
 alone). 500 steps are 0.25 s at the scene's dt, shorter than a hold of `spoutbed spouting`."""
@@ -659,20 +662,21 @@ class TFMSolver:
         scale = self._inlet_length / plug_flux if plug_flux > 0.0 else 1.0
         self._inlet_value.x.array[:] = scale * self.params.inlet.velocity_at(t) * self._inlet_plug.x.array
 
-    def _newton(self):
+    def _newton(self, cut=False):
         """Solve F(w) = 0 from the old state; (converged, iterations, reason). The step starts with
         the line search that converged the last step (LINE_SEARCHES); a solve that failed with old
         factorisations is retried once from the old state, refactorising at every iterate; one that
-        still failed is retried once with the other line search before the caller cuts dt (unless
-        that one failed its try fewer than SEARCH_BACKOFF accepted steps ago), and that search is
-        kept when it converges."""
+        still failed is retried once with the other line search before the caller cuts dt (at the
+        step's first dt, only when that one has not failed a try in the last SEARCH_BACKOFF accepted
+        steps; once dt has been ``cut``, always), and that search is kept when it converges."""
         self._stale_used = False
         snes = self._snes_with(self.line_search)
         result = self._newton_once(snes)
         if not result[0] and self._stale_used:
             result = self._refactoring(snes)
         other = next(name for name in LINE_SEARCHES if name != self.line_search)
-        if not result[0] and self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF:
+        rested = self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF
+        if not result[0] and (cut or rested):
             retried = self._refactoring(self._snes_with(other))
             if retried[0]:
                 self.line_search, result = other, retried
@@ -733,7 +737,7 @@ class TFMSolver:
         while True:
             self.c.dt.value = dt
             self._set_inlet(self.t + dt)
-            ok, iterations, why = self._newton()
+            ok, iterations, why = self._newton(cut=cuts > 0)
             if ok:
                 violation = self._bounds_violation()
                 if violation is not None:
