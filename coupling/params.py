@@ -88,12 +88,9 @@ class GasParams:
         _non_negative(self, "ramp_time", "gravity")
         if not (isinstance(self.inlet_velocity, (int, float)) and math.isfinite(self.inlet_velocity)):
             _fail(self, "inlet_velocity", "must be a finite number", self.inlet_velocity)
-        if self.inlet_schedule:
-            broken = check_schedule(self.inlet_schedule)
-            if broken:
-                _fail(self, "inlet_schedule", broken, self.inlet_schedule)
-            if self.ramp_time > 0:
-                _fail(self, "inlet_schedule", "must not be combined with a ramp_time > 0", self.inlet_schedule)
+        broken = check_schedule(self.inlet_schedule, self.ramp_time)
+        if broken:
+            _fail(self, "inlet_schedule", broken, self.inlet_schedule)
         _one_of(self, "model", MODELS)
         _one_of(self, "wall", WALLS)
         _one_of(self, "linear_solver", ("iterative", "direct"))

@@ -284,12 +284,9 @@ class Inlet:
     def __post_init__(self):
         _positive(self, "velocity")
         _non_negative(self, "ramp_time")
-        if self.schedule:
-            broken = check_schedule(self.schedule)
-            if broken:
-                _fail(self, "schedule", broken, self.schedule)
-            if self.ramp_time > 0:
-                _fail(self, "schedule", "must not be combined with a ramp_time > 0", self.schedule)
+        broken = check_schedule(self.schedule, self.ramp_time)
+        if broken:
+            _fail(self, "schedule", broken, self.schedule)
 
     def velocity_at(self, t: float) -> float:
         """u_in(t) = velocity f(t): f the ramp or the schedule (coupling.boundary.inlet_schedule)."""

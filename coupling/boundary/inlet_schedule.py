@@ -13,9 +13,14 @@ U_in the scene's inlet velocity and f one of
 import bisect
 
 
-def check_schedule(schedule) -> str:
-    """The rule a schedule breaks ('' when it keeps them): at least two points (t_i, f_i), the first
-    at t = 0, times strictly increasing, every value finite and f_i >= 0."""
+def check_schedule(schedule, ramp_time=0.0) -> str:
+    """The rule a schedule breaks ('' when it keeps them, and for no schedule): at least two points
+    (t_i, f_i), the first at t = 0, times strictly increasing, every value finite and f_i >= 0, and
+    no ramp beside it (ramp_time 0: the schedule gives the velocity from t = 0)."""
+    if not schedule:
+        return ""
+    if ramp_time > 0:
+        return "must not be combined with a ramp_time > 0"
     points = tuple(schedule)
     if len(points) < 2:
         return "must hold at least two points [time, fraction]"

@@ -76,7 +76,7 @@ class InletSchedule(Rule):
 
     def holds(self, value):
         from coupling.boundary.inlet_schedule import check_schedule
-        return not value or check_schedule(value) == ""
+        return check_schedule(value) == ""
 
 
 def inlet_schedule():
