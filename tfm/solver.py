@@ -152,10 +152,11 @@ so its direction need not decrease ||F||, and which search converges depends on 
   does not (150 steps, 7 cuts, 64 LU, 24 s with bt alone)."""
 
 SEARCH_BACKOFF = 500
-"""Accepted steps after the other line search failed its try before it is tried again at a step's
-first dt (after a cut of dt it is always tried: at t = 1.283 s of the zhao2008-slot staircase,
-0.2 of the inlet velocity, full steps failed down to the floor dt where backtracking went on at half
-the dt). A try
+"""Accepted steps after the other line search failed its try before it is tried again; only
+backtracking is tried at every cut dt whatever its last try (at t = 1.283 s of the zhao2008-slot
+staircase, 0.2 of the inlet velocity, full steps failed down to the floor dt where backtracking went
+on at half the dt; tried at every cut dt, full steps took 89 LU in the first 0.06 s of the packed
+start under the full jet against 64 with backtracking alone). A try
 refactorises at every Newton iterate: at the packed start under the full jet the one failed try of
 full steps cost 21 LU factorisations (the first 0.06 s took 85 LU against 64 with backtracking
 alone). 500 steps are 0.25 s at the scene's dt, shorter than a hold of `spoutbed spouting`."""
@@ -666,9 +667,10 @@ class TFMSolver:
         """Solve F(w) = 0 from the old state; (converged, iterations, reason). The step starts with
         the line search that converged the last step (LINE_SEARCHES); a solve that failed with old
         factorisations is retried once from the old state, refactorising at every iterate; one that
-        still failed is retried once with the other line search before the caller cuts dt (at the
-        step's first dt, only when that one has not failed a try in the last SEARCH_BACKOFF accepted
-        steps; once dt has been ``cut``, always), and that search is kept when it converges."""
+        still failed is retried once with the other line search before the caller cuts dt, and that
+        search is kept when it converges. Full steps are tried only when they have not failed a try
+        in the last SEARCH_BACKOFF accepted steps; backtracking (LINE_SEARCHES[0]) also at every
+        ``cut`` dt of a step whatever its last try."""
         self._stale_used = False
         snes = self._snes_with(self.line_search)
         result = self._newton_once(snes)
@@ -676,7 +678,7 @@ class TFMSolver:
             result = self._refactoring(snes)
         other = next(name for name in LINE_SEARCHES if name != self.line_search)
         rested = self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF
-        if not result[0] and (cut or rested):
+        if not result[0] and (rested or (cut and other == LINE_SEARCHES[0])):
             retried = self._refactoring(self._snes_with(other))
             if retried[0]:
                 self.line_search, result = other, retried
