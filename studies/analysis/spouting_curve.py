@@ -15,6 +15,8 @@ its settled part (the last ``1 - settle`` of the hold), with the standard error 
   collapses and the bed follows a fixed-bed branch dp ~ a U + b U^2 down to rest. U_ms is where the
   two branches meet, fitted by coupling.closures.fluidisation.fluidisation_fit (the construction of
   a fluidisation curve, applied to the falling points in increasing U).
+- Their standard errors: by the delete-one-batch jackknife (studies/outputs/uncertainty.py, Eq. 2),
+  batch k of every hold left out together.
 - Peak pressure drop: the largest hold mean on the rising branch, and the largest instantaneous
   value of the whole rising part (the peak before the spout breaks through is short).
 - The bed's weight per column area, W/A = m_s g / A_c, is printed beside them: a spouting bed carries
@@ -88,31 +90,34 @@ def _weights(time):
 
 
 def hold_mean(time, dp, hold, settle=SETTLE, batches=BATCHES):
-    """(mean, standard error, samples) of dp over the settled part of a hold: time-weighted, the
+    """(mean, standard error, batch means) of dp over the settled part of a hold: time-weighted, the
     error from ``batches`` equal batches of that part (NaN with fewer samples than batches)."""
     start = hold.start + settle * (hold.end - hold.start)
     inside = (time >= start) & (time <= hold.end)
     t, p = time[inside], dp[inside]
     if t.size < batches:
-        return float("nan"), float("nan"), int(t.size)
+        return float("nan"), float("nan"), np.full(batches, np.nan)
     w = _weights(t)
     edges = np.linspace(start, hold.end, batches + 1)
     which = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, batches - 1)
     means = np.array([np.sum(p[which == k] * w[which == k]) / np.sum(w[which == k]) for k in range(batches)])
     sizes = np.array([np.sum(w[which == k]) for k in range(batches)])
-    return float(np.sum(p * w) / np.sum(w)), float(u.standard_error(means, sizes)), int(t.size)
+    return float(np.sum(p * w) / np.sum(w)), float(u.standard_error(means, sizes)), means
 
 
 @dataclass(frozen=True)
 class SpoutingCurve:
     """The holds' superficial velocities U (m/s), mean pressure drops and standard errors (Pa), and
-    what follows from them (module docstring)."""
+    what follows from them, with the jackknife standard errors of U_ms (m/s) and of the spouting
+    pressure drop (Pa) (module docstring)."""
     holds: tuple
     velocity: np.ndarray
     dp: np.ndarray
     dp_se: np.ndarray
     u_ms: float
+    u_ms_se: float
     spouting_dp: float
+    spouting_dp_se: float
     peak_hold_dp: float
     peak_dp: float
 
@@ -123,13 +128,18 @@ def spouting_curve(time, dp, schedule, inlet_velocity, area_ratio, settle=SETTLE
     area_ratio = inlet area / column area (D_i/D_c planar, (D_i/D_c)^2 axisymmetric)."""
     time, dp = np.asarray(time, float), np.asarray(dp, float)
     holds = holds_of(schedule)
-    stats = np.array([hold_mean(time, dp, h, settle, batches)[:2] for h in holds]).reshape(-1, 2)
+    means = [hold_mean(time, dp, h, settle, batches) for h in holds]
+    stats = np.array([m[:2] for m in means]).reshape(-1, 2)
+    per_batch = np.array([m[2] for m in means]).T.reshape(batches, len(holds))   # (batch, hold)
     velocity = np.array([h.fraction * inlet_velocity * area_ratio for h in holds])
     falling = np.array([h.branch == "falling" for h in holds])
     rising_end = max((h.end for h in holds if h.branch == "rising"), default=0.0)
     up = time <= rising_end
     u_ms, plateau = _minimum_spouting(velocity[falling], stats[falling, 0])
-    return SpoutingCurve(tuple(holds), velocity, stats[:, 0], stats[:, 1], u_ms, plateau,
+    weights = np.ones(batches)       # equal batches of each hold's settled part
+    _, u_ms_se = u.jackknife(lambda d: _minimum_spouting(velocity[falling], d[falling])[0], per_batch, weights)
+    _, plateau_se = u.jackknife(lambda d: _minimum_spouting(velocity[falling], d[falling])[1], per_batch, weights)
+    return SpoutingCurve(tuple(holds), velocity, stats[:, 0], stats[:, 1], u_ms, u_ms_se, plateau, plateau_se,
                          float(np.nanmax(np.where(falling, np.nan, stats[:, 0]))) if (~falling).any() else float("nan"),
                          float(dp[up].max()) if up.any() else float("nan"))
 

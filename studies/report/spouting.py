@@ -73,7 +73,8 @@ def analyse(out):
     ratio, d_i, d_c = _area_ratio(g)
     ds = run.ds
     curve = spouting_curve(ds["time"].values, ds["pressure_drop"].values, schedule, op["inlet_velocity"], ratio)
-    bed_depth = float(run_bed_height(run))
+    from ..outputs.runs import bed_height
+    bed_depth = float(bed_height(run.ds))
     mg = mathur_gishler_minimum_spouting(p["diameter"], d_c, d_i, bed_depth, p["density"], gas["density"])
     weight = _weight_per_area(run, table)
     rows = [{"branch": h.branch, "fraction": h.fraction, "velocity": v, "dp": m, "dp_se": s}
@@ -81,9 +82,11 @@ def analyse(out):
     atomic.write_text(out / "spouting.csv", tables.to_csv(COLUMNS, rows))
     summary = {
         "minimum_spouting_velocity_m_s": curve.u_ms,
+        "minimum_spouting_velocity_standard_error_m_s": curve.u_ms_se,
         "minimum_spouting_velocity_source": "falling branch: fixed-bed branch a U + b U^2 meets the spouting "
                                             "plateau (coupling.closures.fluidisation.fluidisation_fit)",
         "spouting_pressure_drop_Pa": curve.spouting_dp,
+        "spouting_pressure_drop_standard_error_Pa": curve.spouting_dp_se,
         "peak_hold_pressure_drop_Pa": curve.peak_hold_dp,
         "peak_instantaneous_pressure_drop_Pa": curve.peak_dp,
         "bed_weight_per_column_area_Pa": weight,
@@ -95,16 +98,11 @@ def analyse(out):
     atomic.write_json(out / "spouting.json", summary)
     _figure(out, curve, mg)
     return [tables.to_markdown(COLUMNS, rows).rstrip(),
-            f"U_ms {curve.u_ms:.4g} m/s (falling branch); Mathur-Gishler {mg:.4g} m/s "
+            f"U_ms {curve.u_ms:.4g} +- {curve.u_ms_se:.2g} m/s (falling branch); Mathur-Gishler {mg:.4g} m/s "
             f"(d {p['diameter']} m, D_c {d_c} m, D_i {d_i} m, H {bed_depth:.4g} m)",
-            f"spouting pressure drop {curve.spouting_dp:.4g} Pa; peak {curve.peak_hold_dp:.4g} Pa (hold mean), "
+            f"spouting pressure drop {curve.spouting_dp:.4g} +- {curve.spouting_dp_se:.2g} Pa; peak {curve.peak_hold_dp:.4g} Pa (hold mean), "
             f"{curve.peak_dp:.4g} Pa (instantaneous); bed weight per column area {weight:.4g} Pa",
             f"wrote {out / 'spouting.csv'}, {out / 'spouting.json'}, {out / 'spouting.png'}"]
-
-
-def run_bed_height(run):
-    from ..outputs.runs import bed_height
-    return bed_height(run.ds)
 
 
 def _weight_per_area(run, table):

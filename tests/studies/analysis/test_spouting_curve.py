@@ -57,6 +57,7 @@ def test_minimum_spouting_and_peaks_of_a_known_curve():
     # branch below is fitted exactly, so its crossing with the plateau is U_ms itself
     assert curve.u_ms == pytest.approx(U_MS, rel=1e-6)
     assert curve.spouting_dp == pytest.approx(DP_S, rel=1e-9)
+    assert curve.u_ms_se < 1e-9 and curve.spouting_dp_se < 1e-9     # no scatter, no error
     rising = np.array([h.branch == "rising" for h in curve.holds])
     assert curve.peak_hold_dp == pytest.approx(np.max(rising_dp(u[rising])), rel=1e-12)
     assert curve.peak_dp == pytest.approx(np.max(rising_dp(u[rising])), rel=1e-12)
@@ -71,6 +72,13 @@ def test_noise_gives_standard_errors_that_cover_the_truth():
     assert np.all(np.abs(curve.dp_se / (50.0 / math.sqrt(200)) - 1.0) < 0.9)
     assert np.mean(np.abs(curve.dp - truth) < 3 * curve.dp_se) > 0.9
     assert curve.u_ms == pytest.approx(U_MS, rel=0.05)
+    # the jackknife errors of the derived numbers: finite, non-zero, and covering the truth
+    assert 0 < curve.u_ms_se < 0.05 and abs(curve.u_ms - U_MS) < 4 * curve.u_ms_se + 1e-3
+    plateau_holds = [k for k, (h, v) in enumerate(zip(curve.holds, curve.velocity))
+                     if h.branch == "falling" and v >= U_MS]
+    # the plateau is the mean of those holds: its error about SE / sqrt(holds)
+    expected = 50.0 / math.sqrt(200) / math.sqrt(len(plateau_holds))
+    assert 0.3 * expected < curve.spouting_dp_se < 3 * expected
 
 
 def test_mathur_gishler_by_hand():
