@@ -146,10 +146,27 @@ def check_finished(job):
     except Exception:   # unreadable: the folder is not a finished run after all
         raise SceneError(str(job.out / runs.RESULT), "is not a readable spoutbed result; remove it to rerun") from None
     wanted = _flat(tomllib.loads(job.scene_toml))
+    defaults = _key_defaults()
     for key in sorted(set(stored) | set(wanted)):
+        if key not in stored and key in defaults and wanted.get(key) == defaults[key]:
+            continue    # a key added since that run, asked for at its default: the run had it so
         if stored.get(key) != wanted.get(key):
             raise SceneError(str(job.out), f"holds a finished run of another scene ({key} is {stored.get(key)!r}, "
                              f"the sweep asks for {wanted.get(key)!r}); give a new --out or remove the folder")
+
+
+def _key_defaults():
+    """{section.key: default} of the scene keys that have one (studies/scene/scene.py SECTIONS)."""
+    import dataclasses
+    from ..scene.scene import SECTIONS
+    out = {}
+    for name, cls in SECTIONS.items():
+        for f in dataclasses.fields(cls):
+            if f.default is not dataclasses.MISSING:
+                out[f"{name}.{f.name}"] = f.default
+            elif f.default_factory is not dataclasses.MISSING:
+                out[f"{name}.{f.name}"] = f.default_factory()
+    return out
 
 
 CHILDREN = set()

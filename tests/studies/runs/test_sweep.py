@@ -250,3 +250,25 @@ def test_the_cost_of_a_resumed_run_is_that_of_the_whole_run(tmp_path):
                                                   "total_wall_s": 578.0, "total_wall_s_per_simulated_s": 289.0}))
     cost = sweep._read_cost(job)
     assert cost["wall_s"] == 578.0 and cost["wall_s_per_simulated_s"] == 289.0
+
+
+def test_a_finished_run_from_before_a_new_key_is_kept_when_the_sweep_asks_for_its_default(tmp_path):
+    """A key added to the schema after a run was made (absent from its stored scene) does not make
+    it "another scene" when the sweep asks for the key's default; any other difference still does."""
+    import re
+    from studies.runs.sweep import Job, check_finished
+    from studies.scene.scene import load_scene
+    from studies.scene.scene_text import resolved_toml
+    ds = synthetic_result()
+    old_toml = re.sub(r"(?m)^inlet_schedule = .*\n", "", ds.attrs["scene"])   # as written before the key
+    assert "inlet_schedule" not in old_toml and "inlet_schedule" in ds.attrs["scene"]
+    ds.attrs["scene"] = old_toml
+    write_run(tmp_path / "run", ds)
+    same = resolved_toml(load_scene("zhao2008-slot"))
+    check_finished(Job("run", "tfm", (), tmp_path / "run", same))          # kept: no error
+    other = resolved_toml(load_scene("zhao2008-slot", ["operating.inlet_velocity=20"]))
+    with pytest.raises(SceneError, match="operating.inlet_velocity"):
+        check_finished(Job("run", "tfm", (), tmp_path / "run", other))
+    staircase = resolved_toml(load_scene("zhao2008-slot", ["operating.inlet_schedule=[[0, 0], [1, 1]]"]))
+    with pytest.raises(SceneError, match="operating.inlet_schedule"):
+        check_finished(Job("run", "tfm", (), tmp_path / "run", staircase))
