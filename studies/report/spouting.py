@@ -107,14 +107,14 @@ def analyse(out):
 
 def _weight_per_area(run, table):
     """m_s g / A_c: the particles' weight over the column's cross-section (Pa)."""
-    from ..scene.derived import derived_quantities
+    from ..runs.dem_bed import particle_count
+    from ..scene.coupling_params import GRAVITY
     from ..scene.scene import scene_from_table
-    scene = scene_from_table(table)
-    n = next(d.value for d in derived_quantities(scene) if d.label == "particles")
+    n = particle_count(scene_from_table(table))
     p, g = table["particles"], table["geometry"]
     mass = n * p["density"] * math.pi * p["diameter"] ** 3 / 6.0
     area = g["width"] * g["depth"] if g["family"] == "slot" else math.pi * g["column_diameter"] ** 2 / 4.0
-    return mass * 9.81 / area
+    return mass * GRAVITY / area
 
 
 def _figure(out, curve, mg):
