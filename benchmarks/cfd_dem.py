@@ -131,7 +131,8 @@ def show(r, log=print):
     systems = ("predictor", "pressure", "correction")
     log("  gas, ms per gas step: " + "; ".join(
         f"{s} assemble {g[s + '_assemble']:.2f} solve {g[s + '_solve']:.2f} ({g[s + '_iterations']:.1f} iterations)"
-        for s in systems) + f"; other {g['other']:.2f}; total {loop_ms['gas']:.2f}")
+        for s in systems) + ("" if "turbulence" not in g else f"; k-epsilon {g['turbulence']:.2f}")
+        + f"; other {g['other']:.2f}; total {loop_ms['gas']:.2f}")
 
 
 def main(argv=None):

@@ -116,14 +116,18 @@ class CfdDem:
 
     # ------------------------------------------------------------------ the step
     def _gas_arrays(self):
-        """What a gas step changes and a step taken again must start from."""
+        """What a gas step changes and a step taken again must start from (with the k-epsilon gas,
+        k and eps too)."""
         g = self.gas
-        return g.u.x.array.copy(), g.p.x.array.copy(), g.time, g.steps, g.last_cfl, float(g.dt.value)
+        turbulence = None if g.turbulence is None else g.turbulence.state()
+        return g.u.x.array.copy(), g.p.x.array.copy(), g.time, g.steps, g.last_cfl, float(g.dt.value), turbulence
 
     def _restore_gas(self, saved):
         g = self.gas
         g.u.x.array[:], g.p.x.array[:] = saved[0], saved[1]
-        g.time, g.steps, g.last_cfl, g.dt.value = saved[2:]
+        g.time, g.steps, g.last_cfl, g.dt.value = saved[2:6]
+        if saved[6] is not None:
+            g.turbulence.load_state(saved[6])
 
     def bounded_gas_step(self, report_every=0, most=None):
         """(CFL, DEM sub-steps k) of one gas step of k dt_DEM, k at most ``most`` (default and
@@ -182,13 +186,16 @@ class CfdDem:
     # ------------------------------------------------------------------ restart
     def state_arrays(self) -> dict:
         """The gas and loop state (the particles checkpoint themselves): u, p, eps, eps_n, time,
-        dt, step counts and the drag impulse."""
+        dt, step counts and the drag impulse; k and eps of the k-epsilon gas (turbulence_k,
+        turbulence_eps) when it has one."""
         g = self.gas
         return {"u": g.u.x.array.copy(), "p": g.p.x.array.copy(), "eps": g.eps.x.array.copy(),
                 "eps_n": g.eps_n.x.array.copy(), "time": np.float64(g.time), "dt": np.float64(g.dt.value),
                 "gas_steps": np.int64(g.steps), "last_cfl": np.float64(g.last_cfl),
                 "loop_steps": np.int64(self.steps), "drag_impulse": self.drag_impulse.copy(),
-                "started": np.int64(self._started)}
+                "started": np.int64(self._started),
+                **({} if g.turbulence is None else
+                   {f"turbulence_{k}": v for k, v in g.turbulence.state().items()})}
 
     def load_state(self, state: dict) -> None:
         """Continue from ``state_arrays()`` of the same mesh and parameters."""
@@ -203,6 +210,10 @@ class CfdDem:
         g.steps, g.last_cfl = int(state["gas_steps"]), float(state["last_cfl"])
         self.steps, self.drag_impulse = int(state["loop_steps"]), np.array(state["drag_impulse"], float)
         self._started = bool(state["started"])
+        if g.turbulence is not None:
+            if "turbulence_k" not in state:
+                raise ValueError("restart: the gas has the k-epsilon model, the checkpoint holds no k and epsilon")
+            g.turbulence.load_state({"k": state["turbulence_k"], "eps": state["turbulence_eps"]})
 
     def run(self, n_gas_steps, report_every=0):
         """n gas steps; returns the last CFL."""

@@ -28,6 +28,11 @@ volume flux int_inlet eps u.n ds = -U |inlet| is the orifice's whatever the part
 it (the gas comes through the open orifice, eps = 1 there; seed 003 section 3: U_in = 85 m/s
 through the 2 mm x 20 mm orifice). OUTLET p = 0 with backflow
 stabilisation, WALL no-slip or slip (penalty on u.n). 2D planar meshes (x-z).
+
+Turbulence (GasParams.turbulence, effect turbulence-k-epsilon; off by default and then not built):
+the k-epsilon model of coupling.turbulence.gas_model with the gas fraction eps and the exchange
+coefficient beta, advanced after each step with its u^{n+1}; its cellwise eddy viscosity mu_t joins
+mu in tau (mu -> mu + mu_t) and in the viscous term of the SUPG parameter, lagged by one step.
 """
 from __future__ import annotations
 
@@ -46,6 +51,7 @@ from coupling.fem import fast_assembly
 from coupling import krylov
 from coupling import interpolate as ip
 from coupling.params import GasParams
+from coupling.turbulence.gas_model import GasTurbulence
 from meshes.tags import INLET, OUTLET, WALL
 
 
@@ -303,10 +309,11 @@ class VansGas:
         self._inlet_measure(facet_tags)
         self.z_out = outlet_height(msh, facet_tags)
         self._boundary_conditions(facet_tags)
+        self.turbulence = self._turbulence(facet_tags) if params.turbulence is not None else None
         self._forms(facet_tags)
         self._cfl_setup()
         self.time, self.steps, self.last_cfl = 0.0, 0, 0.0
-        self.step_s = 0.0   # wall seconds inside step(), for split()
+        self.step_s = self.turbulence_s = 0.0   # wall seconds inside step() and its k-epsilon part, for split()
         self.set_hydrostatic_pressure()
 
     # ------------------------------------------------------------------ setup
@@ -359,6 +366,19 @@ class VansGas:
         self.bcs_u.append(fem.dirichletbc(self.u_in, dofs(self.V, INLET), self.V))
         self.bcs_p = [fem.dirichletbc(PETSc.ScalarType(0.0), dofs(self.Q, OUTLET), self.Q)]
 
+    def _turbulence(self, facet_tags):
+        """coupling.turbulence.gas_model.GasTurbulence of params.turbulence on this gas's u, eps and
+        beta, its inlet the INLET facets at the superficial inlet velocity U(t)."""
+        fdim = self.mesh.topology.dim - 1
+        inlet = fem.locate_dofs_topological(self.Q, fdim, facet_tags.indices[facet_tags.values == INLET])
+        prm = self.params
+        return GasTurbulence(self.mesh, self.u, self.eps, prm.rho_g, prm.mu_g, self.beta, prm.turbulence,
+                             inlet, self.inlet_superficial_speed)
+
+    def effective_viscosity(self):
+        """mu, or mu + mu_t with the k-epsilon gas (Pa s): the viscosity of tau and of SUPG."""
+        return self.mu if self.turbulence is None else self.mu + self.turbulence.eddy_viscosity
+
     def _coefficients(self):
         """c_p and g_c of the module docstring: eps (model A) or 1 (model B)."""
         if self.params.model == "A":
@@ -369,7 +389,7 @@ class VansGas:
         msh, prm = self.mesh, self.params
         u, v = ufl.TrialFunction(self.V), ufl.TestFunction(self.V)
         phi, q = ufl.TrialFunction(self.Q), ufl.TestFunction(self.Q)
-        eps, eps_n, u_n, dt, rho, mu = self.eps, self.eps_n, self.u_n, self.dt, self.rho, self.mu
+        eps, eps_n, u_n, dt, rho, mu = self.eps, self.eps_n, self.u_n, self.dt, self.rho, self.effective_viscosity()
         beta, beta_us, g = self.beta, self.beta_us, self.g
         c_p, g_c = self._coefficients()
         n, h = ufl.FacetNormal(msh), ufl.CellDiameter(msh)
@@ -499,6 +519,10 @@ class VansGas:
         self.u.x.array[:] = self.u_star.x.array   # the correction's initial guess: u^{n+1} - u* = O(dt grad phi)
         self.correction.solve()
         self.p.x.array[:] += self.phi.x.array
+        if self.turbulence is not None:   # k, eps and mu_t with the new velocity, for the next step
+            t_k = time.perf_counter()
+            self.turbulence.step(float(self.dt.value), t_new)
+            self.turbulence_s += time.perf_counter() - t_k
         self.time, self.steps = t_new, self.steps + 1
         self.last_cfl = self.cfl()
         self.step_s += time.perf_counter() - t_start
@@ -511,8 +535,9 @@ class VansGas:
         return self.last_cfl
 
     def split(self) -> dict:
-        """Wall seconds spent in each system's assembly and solve, its Krylov iterations, and the
-        rest of the steps (copies, CFL), totals since this object was made (not restored by a
+        """Wall seconds spent in each system's assembly and solve, its Krylov iterations, the k-epsilon
+        step (turbulence_s, with the k-epsilon gas only) and the rest of the steps (copies, CFL),
+        totals since this object was made (not restored by a
         restart): the cost split of the gas."""
         out, used = {}, 0.0
         for name, system in (("predictor", self.predictor), ("pressure", self.pressure),
@@ -521,6 +546,9 @@ class VansGas:
             out[f"{name}_solve_s"] = system.solve_s
             out[f"{name}_iterations"] = system.iterations
             used += system.assemble_s + system.solve_s
+        if self.turbulence is not None:
+            out["turbulence_s"] = self.turbulence_s
+            used += self.turbulence_s
         out["other_s"] = self.step_s - used
         return out
 

@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Optional
 
 from coupling.boundary.inlet_schedule import check_schedule
+from coupling.turbulence.params import GasKEpsilon
 from meshes.parameter_fields import check_declared, declared, fail
 
 MODELS = ("A", "B")
@@ -62,7 +64,9 @@ class GasParams:
     the pressure; in serial runs matrices assembled by coupling.fem.fast_assembly and the velocity
     systems solved by coupling.krylov, Eisenstat-SSOR preconditioned) or "direct" (MUMPS
     LU for predictor and correction, the same Cholesky for the pressure, dolfinx's assembly;
-    slower, kept as the reference).
+    slower, kept as the reference); turbulence: the k-epsilon model of the gas
+    (coupling.turbulence.gas_model, effect turbulence-k-epsilon) or None, a laminar gas of which
+    nothing turbulent is built.
     """
     rho_g: float = 1.225
     mu_g: float = 1.7894e-5
@@ -82,8 +86,11 @@ class GasParams:
     supg: bool = True
     wall_penalty: float = 1e3
     linear_solver: str = "iterative"
+    turbulence: Optional[GasKEpsilon] = None
 
     def __post_init__(self):
+        if self.turbulence is not None and not isinstance(self.turbulence, GasKEpsilon):
+            _fail(self, "turbulence", "must be a GasKEpsilon or None", self.turbulence)
         _positive(self, "rho_g", "mu_g", "depth", "dt", "cfl_target", "dt_min", "dt_max", "wall_penalty")
         _non_negative(self, "ramp_time", "gravity")
         if not (isinstance(self.inlet_velocity, (int, float)) and math.isfinite(self.inlet_velocity)):

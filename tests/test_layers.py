@@ -6,7 +6,7 @@ bottom: ``meshes`` (gmsh builders; its floors ``meshes.atomic``, ``meshes.profil
 only), ``dem`` (numba, no
 dolfinx: of meshes only those floors), ``coupling`` (CFD-DEM, whose floors ``coupling.closures``,
 ``coupling.fem``, ``coupling.turbulence`` and ``coupling.boundary`` hold what both models share: drag
-laws and their math, FEM helpers, the gas's k-epsilon model, the inlet velocity in time; of the project they import only each other), ``tfm`` (of
+laws and their math, FEM helpers, the gas's k-epsilon model, the inlet velocity in time; of the project they import only each other and the mesh floors), ``tfm`` (of
 coupling only those floors, nothing of dem), ``studies`` on all.
 """
 import ast
@@ -74,12 +74,13 @@ def test_package_imports_only_the_layers_below(package):
 
 def test_the_model_floors_import_only_floors():
     """coupling.closures, coupling.fem, coupling.turbulence and coupling.boundary, which tfm may import, import of the
-    project nothing but those floors (so that tfm reaches nothing else of coupling through them)."""
+    project nothing but those floors and the mesh floors (meshes.parameter_fields: the declared
+    parameters), so that tfm reaches nothing else of coupling through them."""
     floors = [p for floor in MODEL_FLOORS for p in sorted((ROOT / floor.replace(".", "/")).rglob("*.py"))]
     assert floors
     broken = [f"{path.relative_to(ROOT)}:{line} imports {name}" for path in floors
               for name, line in imported_modules(path).items()
-              if not any(name == f or name.startswith(f + ".") for f in MODEL_FLOORS)]
+              if not any(name == f or name.startswith(f + ".") for f in MODEL_FLOORS + MESH_FLOORS)]
     assert not broken, "\n".join(broken)
 
 

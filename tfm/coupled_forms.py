@@ -226,7 +226,7 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     tfm.limited_slopes (lagged), or None (first-order upwind).
     ``pspg_tau``: the PSPG parameter of tfm.pressure_stabilisation, "transient" (alpha rho/dt in
     it) or "steady" (2 alpha rho |u_g^n|/h instead: free of dt; tfm.params.PSPG_TAU).
-    ``gas_eddy_viscosity``: mu_t of the gas's k-epsilon model (tfm.gas_turbulence, lagged), added to
+    ``gas_eddy_viscosity``: mu_t of the gas's k-epsilon model (coupling.turbulence.gas_model, lagged), added to
     mu_g in the gas stress and in the stabilisation parameters, or None (laminar gas).
     ``ds_periodic``: the sides of a strip periodic in x (tfm.solver ``periodic_sides``), where each
     phase keeps the traction of its interior stress, -(sigma n) . v ds: no condition there, so that a

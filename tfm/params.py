@@ -19,6 +19,7 @@ from coupling.closures.drag import DRAG_LAWS
 from meshes import parameter_fields
 from meshes.parameter_fields import ParameterError, declared
 from coupling.boundary.inlet_schedule import check_schedule, inlet_fraction
+from coupling.turbulence.params import GasKEpsilon  # noqa: F401  (the gas effect both models share)
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
@@ -242,21 +243,6 @@ class WallJohnsonJackson:
 
 
 @dataclass(frozen=True)
-class GasKEpsilon:
-    """Effect turbulence-k-epsilon: the standard k-epsilon model of the gas (Launder & Spalding 1974;
-    coupling.turbulence), inlet k = 3/2 (I U)^2 and eps = C_mu^(3/4) k^(3/2)/l from the turbulence
-    ``intensity`` I (-) and ``length_scale`` l (m); the eddy viscosity mu_t = rho_g C_mu k^2/eps
-    joins mu_g in the gas stress."""
-    intensity: float = declared(0.05, unit="-", doc="inlet turbulence intensity I = u'/U", rule=UP_TO_ONE)
-    length_scale: float = declared(1e-3, unit="m", doc="inlet turbulence length scale l (0.07 times the hydraulic "
-                                   "diameter in Fluent's convention)", rule=("positive",))
-    effect = "turbulence-k-epsilon"
-
-    def __post_init__(self):
-        check_declared(self)
-
-
-@dataclass(frozen=True)
 class WallNoSlip:
     """Effect wall-solids-no-slip: u_s = 0 at walls."""
     effect = "wall-solids-no-slip"
@@ -339,7 +325,7 @@ class TFMParams:
     """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
     When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
     gas_turbulence: Optional[GasKEpsilon] = None
-    """The gas's k-epsilon model (tfm.gas_turbulence), or None: a laminar gas (nothing of it is built)."""
+    """The gas's k-epsilon model (coupling.turbulence.gas_model), or None: a laminar gas (nothing of it is built)."""
 
     def __post_init__(self):
         for name, kind in (("particles", Particles), ("gas", Gas), ("closures", Closures),

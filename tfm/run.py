@@ -55,7 +55,7 @@ the virtual particles of the momentum floor (tfm.coupled_forms.ALPHA_FLOOR) were
 VISCOSITY_FIELDS = ("solids_viscosity_kinetic", "solids_viscosity_artificial", "gas_viscosity_artificial")
 """Written by every run (0 for a phase without artificial viscosity)."""
 TURBULENCE_FIELDS = ("gas_viscosity_turbulent",)
-"""Written only by a run with the k-epsilon gas (tfm.gas_turbulence)."""
+"""Written only by a run with the k-epsilon gas (coupling.turbulence.gas_model)."""
 """Averaged DG0 viscosities (Pa s) of TFMSolver.viscosity_expressions: physics beside numerics."""
 
 SERIES = ("pressure_drop", "bed_height", "solids_kinetic_energy", "newton_iterations", "cuts",

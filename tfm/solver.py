@@ -81,7 +81,7 @@ from tfm.front_back_walls import gas_sink_coefficient, solids_sink_coefficient
 from tfm.limited_slopes import LimitedSlopes
 from tfm.positive_fraction import PositiveFraction
 from tfm.granular_energy_step import GranularEnergyStep
-from tfm.gas_turbulence import GasTurbulence
+from coupling.turbulence.gas_model import GasTurbulence
 from tfm.theta_bounds import theta_cap
 from tfm.params import ELEMENTS, GranularTemperaturePDE, TFMParams, WallJohnsonJackson, WallNoSlip
 
@@ -460,12 +460,13 @@ class TFMSolver:
         return PERIODIC_PENALTY * (ufl.inner(u_g.dx(0), v_g.dx(0)) + ufl.inner(u_s.dx(0), v_s.dx(0))) * ufl.dx
 
     def _gas_turbulence(self):
-        """tfm.gas_turbulence.GasTurbulence of params.gas_turbulence, its inlet the INLET facets."""
+        """coupling.turbulence.gas_model.GasTurbulence of params.gas_turbulence, its inlet the INLET facets,
+        on the accepted state's gas velocity and fraction 1 - alpha_s."""
         space = fem.FunctionSpace(self.mesh, ("Lagrange", 1))
         inlet = fem.locate_dofs_topological(space, self.mesh.topology.dim - 1, self._facets(tags.INLET))
         u_gn, u_sn, _, alpha_sn = ufl.split(self.w_n)
         beta = exchange_coefficient(self.params.closures, self.c, alpha_sn, u_gn, u_sn)
-        return GasTurbulence(self.mesh, self.w_n, self.c.rho_g, self.c.mu_g, beta, self.params.gas_turbulence,
+        return GasTurbulence(self.mesh, u_gn, 1.0 - alpha_sn, self.c.rho_g, self.c.mu_g, beta, self.params.gas_turbulence,
                              inlet, self.params.inlet.velocity_at)
 
     def _front_back_coefficients(self):

@@ -37,7 +37,7 @@ k-epsilon of Fluent's theory guide) for particles too heavy to follow the gas's 
 production limiter, which keeps k from running away where the strain is extreme (an impinging jet,
 a stagnation point), a known defect of the standard model there.
 
-The TFM's gas uses it (tfm.gas_turbulence); the CFD-DEM gas does not yet (docs/turbulence.md).
+Both models' gases use it through coupling.turbulence.gas_model (docs/turbulence.md).
 """
 from __future__ import annotations
 

@@ -46,7 +46,7 @@ VARIABLES = {
     "gas_viscosity_artificial": (FIELD, "Pa s", "time-averaged isotropic artificial viscosity of the gas "
                                  "momentum (TFM numerics, not physics)", False),
     "gas_viscosity_turbulent": (FIELD, "Pa s", "time-averaged eddy viscosity mu_t (realizable rho_g C_mu k^2/eps) of the "
-                                "gas's k-epsilon model (TFM, effect turbulence-k-epsilon)", False),
+                                "gas's k-epsilon model (both models, effect turbulence-k-epsilon)", False),
 }
 
 BATCH_FIELDS = ("solids_fraction", "solids_velocity_x", "solids_velocity_z", "granular_temperature",

@@ -2,7 +2,8 @@
 
 The grid points are located once in the gas mesh (coupling.particle_locate, the particle locator
 used for points); each sample interpolates the velocity (P1 or P2) and the P1 pressure there
-(coupling.interpolate). Points outside the mesh (beside a V base) stay NaN.
+(coupling.interpolate), and with the k-epsilon gas (coupling.turbulence.gas_model) also takes the
+cellwise eddy viscosity mu_t of the point's cell. Points outside the mesh (beside a V base) stay NaN.
 """
 from __future__ import annotations
 
@@ -22,7 +23,10 @@ class GasAverager:
         self.cells, self.lam = locate(loop.geom, pts)
         n = X.size
         self._u, self._p = np.empty((n, 2)), np.empty(n)
-        self.acc = np.zeros((n, 3))
+        self.turbulent = loop.gas.turbulence is not None
+        if self.turbulent:   # the DG0 dof of each point's cell (0 outside: masked in fields_of)
+            self._mu_t_dofs = loop.dofs.dg0[np.maximum(self.cells, 0)]
+        self.acc = np.zeros((n, 4 if self.turbulent else 3))
         self.weight = 0.0
 
     def add(self, weight):
@@ -32,10 +36,13 @@ class GasAverager:
         ip.scalar_p1_at(self.cells, self.lam, g.p.x.array, d.p, self._p)
         self.acc[:, :2] += weight * self._u
         self.acc[:, 2] += weight * self._p
+        if self.turbulent:
+            self.acc[:, 3] += weight * g.turbulence.eddy_viscosity.x.array[self._mu_t_dofs]
         self.weight += float(weight)
 
     def fields(self, outlet_pressure=0.0):
-        """Time-averaged gas velocity x/z (m/s) and gauge pressure (Pa) as (nz, nx) arrays."""
+        """Time-averaged gas velocity x/z (m/s), gauge pressure (Pa) and, with the k-epsilon gas, eddy
+        viscosity (Pa s) as (nz, nx) arrays."""
         return self.fields_of(self.acc, self.weight, outlet_pressure)
 
     def fields_of(self, acc, weight, outlet_pressure=0.0):
@@ -43,8 +50,10 @@ class GasAverager:
         a = acc / weight
         inside = self.cells >= 0
         out = {}
-        for name, col, shift in (("gas_velocity_x", 0, 0.0), ("gas_velocity_z", 1, 0.0),
-                                 ("pressure", 2, outlet_pressure)):
+        columns = [("gas_velocity_x", 0, 0.0), ("gas_velocity_z", 1, 0.0), ("pressure", 2, outlet_pressure)]
+        if self.turbulent:
+            columns.append(("gas_viscosity_turbulent", 3, 0.0))
+        for name, col, shift in columns:
             out[name] = np.where(inside, a[:, col] + shift, np.nan).reshape(self.shape)
         return out
 

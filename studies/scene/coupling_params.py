@@ -5,12 +5,14 @@ numerics.cfl bounds the gas CFL: each gas step spans the most DEM sub-steps, at 
 numerics.dt_gas / numerics.dt_dem, that keep it (coupling.cfl_bound).
 
 Only the effects the scene switched on are built: Saffman lift, Magnus and rotational drag stay
-off (not compiled, coupling.interphase_forces) unless the scene names them; coarse-graining, when on,
+off (not compiled, coupling.interphase_forces) unless the scene names them, and so does the
+k-epsilon gas (turbulence-k-epsilon, coupling.turbulence.gas_model); coarse-graining, when on,
 gives the drag kernel its factor (coupling.momentum_exchange).
 """
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 
 from .dem_params import coarse_graining
+from .tfm_params import gas_turbulence
 from .effect_catalog import REGISTRY
 from .effects import for_model
 from ..errors import NotAvailable, SceneError
@@ -61,7 +63,8 @@ def coupling_params(scene) -> CouplingParams:
                     inlet_velocity=scene.operating.inlet_velocity, ramp_time=scene.operating.ramp_time,
                     inlet_schedule=tuple(tuple(p) for p in scene.operating.inlet_schedule),
                     wall=scene.walls.gas, depth=g.depth, gravity=GRAVITY, dt=scene.numerics.dt_gas,
-                    degree=2 if scene.numerics.gas_element == "P2-P1" else 1)
+                    degree=2 if scene.numerics.gas_element == "P2-P1" else 1,
+                    turbulence=gas_turbulence(scene, "dem"))
     forces = InterphaseFlags.for_model(model, saffman="lift-saffman" in effects, magnus="magnus" in effects,
                                        rotational_drag="rotational-drag" in effects)
     grain = coarse_graining(effects)

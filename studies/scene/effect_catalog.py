@@ -203,14 +203,15 @@ def _tfm():
                "with wall restitution",
                "seed 001 section 3.5 (Johnson & Jackson, J. Fluid Mech. 176 (1987) 67)",
                "partial slip with specularity", declared_params(tp.WallJohnsonJackson)),
-        Effect("turbulence-k-epsilon", "gas-turbulence", TFM,
+        Effect("turbulence-k-epsilon", "gas-turbulence", BOTH,
                "alpha_g rho_g Dk/Dt = div(alpha_g (mu_g + mu_t/sigma_k) grad k) + alpha_g (P_k - rho_g eps), "
                "eps likewise with C_1 eps/k P_k - C_2 rho_g eps^2/k; mu_t = rho_g C_mu k^2/eps in the gas stress; "
                "inlet k = 3/2 (I U)^2, eps = C_mu^3/4 k^3/2 / l",
                "Launder & Spalding, Comput. Methods Appl. Mech. Eng. 3 (1974) 269; seed 001 section 3.4.2 (k-epsilon "
                "dispersed, inlet intensity)",
-               "standard k-epsilon gas, no wall functions nor particle interaction terms yet (docs/turbulence.md)",
-               declared_params(tp.GasKEpsilon)),
+               "standard k-epsilon gas of both models with the particle interaction sinks -2 beta k and "
+               "-2 C_3eps beta eps (Elghobashi & Abou-Arab 1983); no wall functions yet (docs/turbulence.md)",
+               declared_params(cp.GasKEpsilon)),
         Effect("wall-solids-no-slip", "solids-wall", TFM, "u_s = 0 at walls", "standard", "solids stick"),
         Effect("wall-solids-free-slip", "solids-wall", TFM, "u_s.n = 0, tangential stress 0 at walls",
                "standard", "solids slide freely"),

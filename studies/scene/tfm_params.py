@@ -17,7 +17,7 @@ with the parameters the scene gave (defaults of studies/scene/effect_catalog.py 
                            frictional-pressure                 FrictionalPressureJohnsonJackson (or None)
   solids-wall              wall-johnson-jackson, -no-slip,     WallJohnsonJackson, WallNoSlip, WallFreeSlip
                            -free-slip
-  gas-turbulence           turbulence-k-epsilon (or none)      GasKEpsilon (tfm.gas_turbulence; or None)
+  gas-turbulence           turbulence-k-epsilon (or none)      GasKEpsilon (coupling.turbulence.gas_model; or None)
 
 and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
 
@@ -170,9 +170,10 @@ def solids_wall(scene) -> tp.SolidsWall:
     return {"wall-solids-no-slip": tp.WallNoSlip, "wall-solids-free-slip": tp.WallFreeSlip}[wall.name]()
 
 
-def gas_turbulence(scene):
-    """tp.GasKEpsilon of the scene's turbulence-k-epsilon effect, or None (laminar gas)."""
-    model = _in_group(for_model(scene.effects, "tfm"), "gas-turbulence")
+def gas_turbulence(scene, engine="tfm"):
+    """tp.GasKEpsilon of the scene's turbulence-k-epsilon effect for ``engine`` ("tfm" or "dem": the
+    two gases share the effect), or None (laminar gas)."""
+    model = _in_group(for_model(scene.effects, engine), "gas-turbulence")
     return None if model is None else _built(lambda: tp.GasKEpsilon(**model.values))
 
 

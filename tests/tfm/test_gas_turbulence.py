@@ -1,80 +1,16 @@
-"""The k-epsilon gas of the TFM (tfm/gas_turbulence.py, effect turbulence-k-epsilon).
+"""The k-epsilon gas of the TFM (coupling/turbulence/gas_model.py built by tfm/solver.py, effect
+turbulence-k-epsilon; the model's own tests are in tests/coupling/turbulence/test_gas_model.py).
 
-- The particle interaction terms of the dispersed model for particles that do not follow the gas
-  (-2 beta k, -2 C_3eps beta eps; Elghobashi & Abou-Arab 1983) through the real k-epsilon step, in a
-  uniform box at rest, against the model's ODEs integrated by scipy: a factor 2 or C_3eps that is
-  wrong fails it.
-- Durbin's (1996) realizable eddy viscosity against its formula, on both branches of the bound.
-- Through the CLI: a tiny zhao2008-slot run with the effect writes the eddy viscosity (>= 0) and
-  resumes from its checkpoint; without the effect nothing of it is built or written.
+Through the CLI: a tiny zhao2008-slot run with the effect writes the eddy viscosity (>= 0) and
+resumes from its checkpoint; without the effect nothing of it is built or written.
 """
 import json
-import math
 
 import numpy as np
 import pytest
-import ufl
-from dolfinx import fem, mesh
-from mpi4py import MPI
-from scipy.integrate import solve_ivp
 
-from coupling.turbulence.k_epsilon import STANDARD
-from coupling.turbulence.k_epsilon_step import KEpsilonStep
 from studies.cli import main
 from studies.outputs.results import read_result
-from tfm.gas_turbulence import realizable_eddy_viscosity
-
-C3_EPS_PUBLISHED = 1.2   # Elghobashi & Abou-Arab (1983)
-
-
-def _decay_with_particles(beta, k0, eps0, t_end, steps, alpha=0.7, rho=1.2):
-    box = mesh.create_unit_square(MPI.COMM_SELF, 2, 2)
-    space = fem.FunctionSpace(box, ("Lagrange", 1))
-    model = KEpsilonStep(space, np.zeros(2), alpha, rho, 1.8e-5, t_end / steps, STANDARD, interaction=beta)
-    model.set_state(k0, eps0)
-    for _ in range(steps):
-        model.step()
-    return float(np.mean(model.k.x.array)), float(np.mean(model.eps.x.array))
-
-
-def _expected(beta, k0, eps0, t_end, alpha=0.7, rho=1.2):
-    """alpha rho dk/dt = -alpha rho eps - 2 beta k; alpha rho deps/dt = -C_2 alpha rho eps^2/k
-    - 2 C_3eps beta eps (the published coefficients), by scipy."""
-    rate = 2.0 * beta / (alpha * rho)
-
-    def rhs(_, y):
-        k, eps = y
-        return [-eps - rate * k, -1.92 * eps ** 2 / k - C3_EPS_PUBLISHED * rate * eps]
-    sol = solve_ivp(rhs, (0.0, t_end), [k0, eps0], method="LSODA", rtol=1e-11, atol=1e-14)
-    return sol.y[0, -1], sol.y[1, -1]
-
-
-def test_particle_interaction_terms_against_the_model_odes():
-    """beta chosen so that the particles' damping rate 2 beta/(alpha rho) is twice the decay rate
-    eps0/k0: first order in dt, within 1 % at 800 steps, and the damping visibly acts (k ends at
-    less than half of what it is without particles)."""
-    beta, k0, eps0, t_end = 8.4, 1.0, 10.0, 0.1
-    k_ref, eps_ref = _expected(beta, k0, eps0, t_end)
-    k_400, eps_400 = _decay_with_particles(beta, k0, eps0, t_end, 400)
-    k_800, eps_800 = _decay_with_particles(beta, k0, eps0, t_end, 800)
-    assert abs(k_800 / k_ref - 1.0) < 0.01 and abs(eps_800 / eps_ref - 1.0) < 0.01, (k_800, k_ref, eps_800, eps_ref)
-    order = math.log2(abs(k_400 - k_ref) / abs(k_800 - k_ref))
-    assert abs(order - 1.0) < 0.2, order
-    k_free, _ = _expected(0.0, k0, eps0, t_end)
-    assert k_ref < 0.5 * k_free
-
-
-@pytest.mark.parametrize("shear, branch", [(1.0, "k/eps"), (1e4, "strain bound")])
-def test_realizable_eddy_viscosity(shear, branch):
-    """mu_t = rho C_mu k min(k/eps, 0.6/(sqrt(6) C_mu |S|)); simple shear u = (G y, 0): |S| = G."""
-    box = mesh.create_unit_square(MPI.COMM_SELF, 2, 2)
-    rho, k, eps = 1.2, 2.0, 5.0
-    u = ufl.as_vector((shear * ufl.SpatialCoordinate(box)[1], 0.0))
-    value = fem.assemble_scalar(fem.form(realizable_eddy_viscosity(rho, k, eps, ufl.grad(u)) * ufl.dx))
-    time_scale = min(k / eps, 0.6 / (math.sqrt(6.0) * 0.09 * shear))
-    assert (time_scale == k / eps) == (branch == "k/eps")
-    assert value == pytest.approx(rho * 0.09 * k * time_scale, rel=1e-6)
-
 
 TINY = ["--set", "numerics.mesh_ratio=25", "--set", "numerics.inlet_cells=2", "--set", "numerics.dt_gas=5e-4",
         "--set", "numerics.average_start=0", "--set", "operating.ramp_time=0.1",

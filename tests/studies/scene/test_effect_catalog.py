@@ -9,8 +9,9 @@ from dem import coarse_graining as cg
 from dem import params as dp
 from studies.scene import effect_catalog
 from tfm import params as tp
+from coupling.turbulence import params as turbulence_params
 
-ENGINE_MODULES = (tp, dp, cp, cg)
+ENGINE_MODULES = (tp, dp, cp, cg, turbulence_params)
 
 
 def _field(cls, name):

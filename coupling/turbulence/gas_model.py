@@ -1,21 +1,26 @@
-"""The k-epsilon model of the TFM's gas (effect turbulence-k-epsilon, tfm.params.GasKEpsilon).
+"""The k-epsilon model of a gas phase, as both models' gases use it (effect turbulence-k-epsilon,
+``GasKEpsilon``): the TFM's gas (tfm.solver) and the CFD-DEM gas (coupling.gas_vans).
 
-The gas phase's k and epsilon (coupling.turbulence.k_epsilon_step, the dispersed-phase form of the
-standard model, Launder & Spalding 1974) are advanced after each accepted momentum step with that
-step's gas velocity u_g and fraction alpha_g = 1 - alpha_s; their eddy viscosity
+The gas's k and epsilon (coupling.turbulence.k_epsilon_step, the dispersed-phase form of the
+standard model, Launder & Spalding 1974) are advanced after each accepted gas step with that
+step's gas velocity u_g and gas fraction alpha_g (the TFM's 1 - alpha_s, the CFD-DEM's void
+fraction eps); their eddy viscosity
 
     mu_t = rho_g C_mu k min(k/eps, 0.6/(sqrt(6) C_mu |S|))
 
-(the standard rho_g C_mu k^2/eps with Durbin's 1996 realizability bound on the time scale; cellwise, DG0) joins mu_g in the gas stress of the next step, lagged by one step as Theta is
-(tfm.coupled_forms: tau_g = alpha_g (mu_g + mu_t) (grad u_g + grad u_g^T - 2/3 div u_g I)).
+(the standard rho_g C_mu k^2/eps with Durbin's 1996 realizability bound on the time scale;
+cellwise, DG0) joins mu_g in the gas stress of the next step, lagged by one step:
+tau_g = alpha_g (mu_g + mu_t) (grad u_g + grad u_g^T - 2/3 div u_g I) (tfm.coupled_forms;
+coupling.gas_vans, where mu_t also enters the SUPG parameter's viscous term).
 
 Boundaries: at the inlet k = 3/2 (I U(t))^2 and eps = C_mu^(3/4) k^(3/2)/l (coupling.turbulence.inlet:
-the convention of Fluent and OpenFOAM; U(t) the scene's inlet velocity with its ramp), everywhere else
-zero flux of both. Not yet in the model, said in docs/turbulence.md: wall functions (the walls carry no
-flux of k or eps and mu_t is not reduced next to them), the particles' own fluctuations and the drift
-velocity in the interaction terms, any turbulent dispersion of the solids. The interaction terms are
-those of particles that do not follow the gas's fluctuations: -2 beta k and -2 C_3eps beta eps
-(coupling.turbulence.k_epsilon_step; Elghobashi & Abou-Arab 1983), which keep the dense bed's gas
+the convention of Fluent and OpenFOAM; U(t) the scene's superficial inlet velocity with its ramp or
+schedule), everywhere else zero flux of both. Not yet in the model, said in docs/turbulence.md: wall
+functions (the walls carry no flux of k or eps and mu_t is not reduced next to them), the particles'
+own fluctuations and the drift velocity in the interaction terms, any turbulent dispersion of the
+solids. The interaction terms are those of particles that do not follow the gas's fluctuations:
+-2 beta k and -2 C_3eps beta eps (coupling.turbulence.k_epsilon_step; Elghobashi & Abou-Arab 1983),
+beta the gas-particle exchange coefficient per unit volume (kg/m3/s), which keep the dense bed's gas
 nearly free of turbulence.
 
 Start: k = 1e-6 m2/s2 (quiescent gas) with eps from the same length scale, so mu_t starts at about
@@ -30,6 +35,7 @@ from dolfinx import fem
 from coupling.turbulence.inlet import inlet_epsilon, inlet_k
 from coupling.turbulence.k_epsilon import STANDARD, strain_rate
 from coupling.turbulence.k_epsilon_step import KEpsilonStep
+from coupling.turbulence.params import GasKEpsilon  # noqa: F401  (the effect's parameters, declared there)
 
 INITIAL_K = 1e-6
 """k of the quiescent gas at the start (m2/s2)."""
@@ -49,19 +55,19 @@ def realizable_eddy_viscosity(rho, k, eps, grad_u, c=STANDARD):
 
 
 class GasTurbulence:
-    """k, eps and mu_t of the gas for a TFMSolver: ``step(dt, t)`` after each accepted step;
-    ``eddy_viscosity`` the DG0 Function the gas stress reads."""
+    """k, eps and mu_t of a gas: ``step(dt, t)`` after each accepted gas step; ``eddy_viscosity``
+    the DG0 Function the gas stress reads."""
 
-    def __init__(self, mesh, w_n, rho_g, mu_g, beta, model, inlet_dofs, inlet_speed):
-        """``w_n``: the solver's accepted state (u_g, u_s, p, alpha_s); ``beta``: the gas-solids exchange
-        coefficient of that state (UFL); ``model``: tfm.params.GasKEpsilon; ``inlet_dofs``: the P1 dofs
-        of the inlet facets; ``inlet_speed``: t -> U(t) (m/s)."""
+    def __init__(self, mesh, u_g, alpha_g, rho_g, mu_g, beta, model, inlet_dofs, inlet_speed):
+        """``u_g``, ``alpha_g``: the gas velocity and fraction of the accepted state (Functions or UFL
+        expressions, read when ``step`` runs); ``beta``: the gas-particle exchange coefficient of that
+        state (UFL, kg/m3/s); ``model``: GasKEpsilon; ``inlet_dofs``: the P1 dofs of the inlet
+        facets; ``inlet_speed``: t -> U(t) (m/s)."""
         self.model, self._inlet_speed = model, inlet_speed
         space = fem.FunctionSpace(mesh, ("Lagrange", 1))
         self._k_in, self._eps_in = fem.Constant(mesh, 0.0), fem.Constant(mesh, 0.0)
         bcs = ([fem.dirichletbc(self._k_in, inlet_dofs, space)], [fem.dirichletbc(self._eps_in, inlet_dofs, space)])
-        u_g, _, _, alpha_s = ufl.split(w_n)
-        self.k_eps = KEpsilonStep(space, u_g, 1.0 - alpha_s, rho_g, mu_g, dt=1.0, k_bcs=bcs[0], eps_bcs=bcs[1],
+        self.k_eps = KEpsilonStep(space, u_g, alpha_g, rho_g, mu_g, dt=1.0, k_bcs=bcs[0], eps_bcs=bcs[1],
                                   interaction=beta, production_limit=PRODUCTION_LIMIT)
         self.eddy_viscosity = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="gas_eddy_viscosity")
         self._mu_t = fem.Expression(realizable_eddy_viscosity(rho_g, self.k_eps.k, self.k_eps.eps, ufl.grad(u_g)),
