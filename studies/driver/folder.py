@@ -16,7 +16,7 @@ import os
 import pathlib
 
 from ..errors import SceneError
-from .window import RESUMABLE, WINDOW_TOL, fingerprint
+from .window import RESUMABLE, WINDOW_TOL, fingerprints
 
 CHECKPOINT, RESULT, COST, LOCK = "checkpoint.npz", "result.nc", "run.json", ".lock"
 
@@ -83,7 +83,7 @@ def check_resumable(adapter, scene, path, run):
     if model != adapter.model:
         raise SceneError("--resume", f"{path} is a checkpoint of the {model or 'unknown'} model, not of "
                          f"{adapter.model}; choose another --out")
-    if str(run.get("fingerprint", "")) != fingerprint(scene):
+    if str(run.get("fingerprint", "")) not in fingerprints(scene):
         raise SceneError("--resume", f"{path} is a checkpoint of another scene or mesh (only "
                          + ", ".join(f"{s}.{k}" for s, ks in RESUMABLE.items() for k in ks)
                          + " may change on --resume); choose another --out")

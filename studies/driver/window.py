@@ -25,10 +25,46 @@ RESUMABLE = {"scene": ("title", "source"), "numerics": ("end_time", "average_end
 
 
 def fingerprint(scene) -> str:
-    """Hash of the resolved scene without the RESUMABLE keys: a checkpoint resumes only the same run."""
+    """Hash of the scene's keys that are away from their defaults, without the RESUMABLE keys: a
+    checkpoint resumes only the same run, and a key added to spoutbed after the checkpoint was
+    written does not change it while the run leaves that key at its default. The effects chosen
+    count whatever their parameters (an effect at its defaults is still on)."""
+    from ..scene.scene import SECTIONS
+    from ..scene.schema import describe
+    table = _resolved_without(scene)
+    for name, cls in SECTIONS.items():
+        values = table.get(name, {})
+        for key, _, _, default, *_ in describe(cls):
+            if default != "required" and key in values and values[key] == default:
+                del values[key]
+    for name, chosen in scene.effects.items():
+        values = table["effects"][name]
+        for p in chosen.effect.params:
+            if p.name in values and values[p.name] == p.default:
+                del values[p.name]
+    return _hash(table)
+
+
+def legacy_fingerprint(scene) -> str:
+    """The fingerprint of checkpoints written before 2026-12-24: every key, defaults included (a
+    key added to spoutbed since such a checkpoint was written makes it another scene's)."""
+    return _hash(_resolved_without(scene))
+
+
+def fingerprints(scene) -> tuple:
+    """The fingerprints a checkpoint of this scene may carry: fingerprint(), then legacy_fingerprint()."""
+    return fingerprint(scene), legacy_fingerprint(scene)
+
+
+def _resolved_without(scene) -> dict:
+    """The resolved scene table (every default filled in) without the RESUMABLE keys."""
     from ..scene.scene_text import resolved_table
     table = resolved_table(scene)
     for section, keys in RESUMABLE.items():
         for k in keys:
             table.get(section, {}).pop(k, None)
+    return table
+
+
+def _hash(table) -> str:
     return hashlib.sha256(json.dumps(table, sort_keys=True, default=str).encode()).hexdigest()[:16]
