@@ -9,6 +9,11 @@ typed here from the papers (never the code's own functions or coefficients).
   model's equilibrium of homogeneous shear, P_k/(rho eps) = (C_2 - 1)/(C_1 - 1) with the published
   C_1 = 1.44 and C_2 = 1.92: it checks the production P_k = mu_t 2 S:S and the C_1 term, which the
   decay does not reach.
+- ``k_epsilon_plane_jet`` (slow): a free plane jet through the CFD-DEM gas (coupling.gas_vans with
+  the k-epsilon gas, no particles), against the self-similar jet and its measurements (Pope 2000,
+  ch. 5.2): the spreading rate S = d y_1/2/dz against the measured 0.10, the centreline decay
+  U_0 ~ (z - z_0)^-1/2 that self-similarity with a conserved momentum flux implies, and that
+  momentum flux along the jet.
 
 Same contract as coupling/verification.py (``CASES``, ``SLOW``; records of
 meshes.verification_record); studies/runs/verify.py adds these to the ``coupling`` suite.
@@ -191,5 +196,100 @@ def k_epsilon_homogeneous_shear(shear_rate=10.0, k0=1.0, eps0=10.0, alpha=0.8, r
     return records
 
 
-CASES = {"k_epsilon_decay": k_epsilon_decay, "k_epsilon_homogeneous_shear": k_epsilon_homogeneous_shear}
-SLOW = set()
+# ----------------------------------------------------------------------------- the free plane jet
+PLANE_JET_SPREADING_RATE = 0.10
+"""S = d y_1/2/dz of the self-similar plane jet as measured (Pope 2000, ch. 5.2, from Heskestad 1965
+and Bradbury 1965: about 0.10; 0.10-0.11 across the experiments)."""
+
+
+def jet_rows(coords, w, slot, stations):
+    """Per station z/slot: (z, U_0, y_1/2, momentum flux int w^2 dx) of the velocity w (along the
+    jet) at the P2 nodes of the node row nearest to z, the profile linear between nodes; y_1/2
+    where w first falls to U_0/2 from the axis. NaN y_1/2 when it never does."""
+    out = []
+    for zd in stations:
+        z = coords[np.argmin(np.abs(coords[:, 1] - zd * slot)), 1]
+        row = np.isclose(coords[:, 1], z, rtol=0.0, atol=1e-12)
+        x, u = coords[row, 0], w[row]
+        order = np.argsort(x)
+        x, u = x[order], u[order]
+        below = np.flatnonzero(u < 0.5 * u[0])
+        if below.size == 0 or below[0] == 0:
+            half = math.nan
+        else:
+            i = below[0]
+            half = x[i - 1] + (0.5 * u[0] - u[i - 1]) * (x[i] - x[i - 1]) / (u[i] - u[i - 1])
+        out.append((z, u[0], half, float(np.trapz(u * u, x))))
+    return np.array(out)
+
+
+def plane_jet_fields(nx, nz, jet_speed, slot, t_end, half_width=20.0, length=60.0, intensity=0.05,
+                     log=None):
+    """The gas of a plane jet (slot width ``slot`` m, speed ``jet_speed`` m/s, air) on the half plane
+    of meshes.rectangle.jet_half_plane (half_width x length slot widths, nx x nz cells graded from a
+    first cell of 0.1 x 0.15 slot widths), run to ``t_end`` s by coupling.gas_vans with the k-epsilon
+    gas (inlet intensity ``intensity``, length scale 0.07 of the hydraulic diameter 2 slot), no gravity,
+    slip floor and axis, CFL 0.8. Returns (P2 node coordinates, velocity (n, 2), inlet length m)."""
+    from coupling.gas_vans import VansGas
+    from coupling.params import GasParams
+    from coupling.turbulence.params import GasKEpsilon
+    from meshes.rectangle import jet_half_plane
+    msh, tags = jet_half_plane(slot, half_width * slot, length * slot, nx, nz, 0.1 * slot, 0.15 * slot)
+    params = GasParams(rho_g=1.2, mu_g=1.8e-5, inlet_velocity=jet_speed, ramp_time=0.02 * t_end, wall="slip",
+                       gravity=0.0, dt=1e-5, adaptive=True, cfl_target=0.8, dt_min=1e-8, dt_max=1e-3,
+                       depth=slot, turbulence=GasKEpsilon(intensity, 0.07 * 2.0 * slot))
+    gas = VansGas(msh, tags, params)
+    while gas.time < t_end:
+        gas.step(report_every=0)
+        if log is not None and gas.steps % 1000 == 0:
+            log(f"  plane jet {nx} x {nz}: t = {gas.time:.4f} s of {t_end:g}")
+    owned = gas.V.dofmap.index_map.size_local
+    return gas.V.tabulate_dof_coordinates()[:owned, :2], gas.u.x.array.reshape(-1, 2)[:owned].copy(), gas._inlet_length
+
+
+def k_epsilon_plane_jet(meshes=((20, 40), (40, 80)), jet_speed=10.0, slot=0.01, t_end=0.4, fit=(20.0, 40.0),
+                        log=None):
+    """A free plane jet (Re = 6,700 on the slot width) through coupling.gas_vans with the k-epsilon
+    gas, on two meshes (``meshes``: (nx, nz) of the half plane, the second finer), run to ``t_end``
+    (four passes of the jet through its 60 slot widths). On the finer mesh, over z/slot in ``fit``:
+
+    - the spreading rate S = d y_1/2/dz (least squares) against the measured 0.10 (Pope 2000,
+      ch. 5.2), within 15 % (the standard model is known to give 0.10-0.11; Durbin's realizability
+      bound of coupling.turbulence.gas_model lowers mu_t where S k/eps > 2.7, as in a jet);
+    - the centreline decay exponent d ln U_0/d ln(z - z_0), z_0 the virtual origin of the y_1/2 fit,
+      against -1/2: the self-similar jet whose momentum flux J = int w^2 dx is conserved has
+      U_0^2 y_1/2 = const;
+    - J at the fit's ends, relative to each other (conserved in the free jet; reported) and to the
+      inlet's U^2 |inlet| (reported);
+    - S on the coarser mesh beside it (reported: the mesh's effect).
+    """
+    records, rates = [], []
+    for nx, nz in meshes:
+        coords, u, inlet = plane_jet_fields(nx, nz, jet_speed, slot, t_end, log=log)
+        stations = np.arange(fit[0], fit[1] + 1e-9, 2.5)
+        rows = jet_rows(coords, u[:, 1], slot, stations)
+        z, u0, half, flux = rows.T
+        slope, intercept = np.polyfit(z, half, 1)
+        rates.append(slope)
+        if (nx, nz) != tuple(meshes[-1]):
+            continue
+        z0 = -intercept / slope
+        decay = np.polyfit(np.log(z - z0), np.log(u0), 1)[0]
+        label = f"{nx} x {nz} half plane, z/slot {fit[0]:g}-{fit[1]:g}"
+        records += [record("plane jet spreading rate d y_1/2/dz", slope, PLANE_JET_SPREADING_RATE, "-",
+                           f"measured about 0.10 (Pope 2000 ch. 5.2); {label}", tolerance=0.15),
+                    record("plane jet centreline decay exponent", decay, -0.5, "-",
+                           f"self-similar jet of conserved momentum flux, virtual origin z_0 = {z0 / slot:.2f} slot; "
+                           f"{label}", tolerance=0.1),
+                    record("plane jet momentum flux, end of fit / start", flux[-1] / flux[0], 1.0, "-",
+                           "int w^2 dx over the half plane (conserved in the free jet)", tolerance=None),
+                    record("plane jet momentum flux at the fit's start / inlet", flux[0] / (jet_speed ** 2 * inlet),
+                           1.0, "-", "U^2 |inlet| of the half slot", tolerance=None)]
+    records.append(record(f"plane jet spreading rate, {meshes[0][0]} x {meshes[0][1]} mesh", rates[0],
+                          PLANE_JET_SPREADING_RATE, "-", f"the finer mesh gives {rates[-1]:.4f}", tolerance=None))
+    return records
+
+
+CASES = {"k_epsilon_decay": k_epsilon_decay, "k_epsilon_homogeneous_shear": k_epsilon_homogeneous_shear,
+         "k_epsilon_plane_jet": k_epsilon_plane_jet}
+SLOW = {"k_epsilon_plane_jet"}   # two transient jets to 0.4 s: minutes

@@ -17,6 +17,13 @@ zero flux on every boundary without a Dirichlet condition, backward Euler in tim
     (alpha rho (e - e^n)/dt, v) + (alpha rho u.grad e, v) + (alpha (mu + mu_t*/sigma_eps) grad e, grad v)
         + (alpha C_2 rho e*/k e, v) = (alpha C_1 e*/k P_k*, v)
 
+where every ratio eps/k (the sinks and the eps production) is taken with the time scale bounded below
+by the Kolmogorov scale, k/eps -> T = max(k/eps, C_T (nu/eps)^1/2) with C_T = 6 and nu = mu/rho
+(Durbin 1991; the time scale of his realizable models): where k has been clipped far below its
+neighbours (a Galerkin undershoot at a jet's edge, k = 1e-15 beside eps of order 1) the rates stay
+finite (sqrt(eps/nu)/C_T instead of eps/k = 1e15 1/s, which sent eps to 1e10 m2/s3 and the gas to
+NaN in a plane jet); wherever k/eps exceeds the bound, as in the homogeneous verification cases, it
+changes nothing. The equations are
 linearised by Picard: * marks the latest iterate (at the first the old step's values), mu_t* and
 P_k* are evaluated there, k is solved first and e with that new k. The sinks are implicit,
 Patankar's (1980) rule for a positive variable: rho eps = (rho eps*/k*) k with a coefficient >= 0
@@ -49,6 +56,8 @@ from dolfinx.fem.petsc import LinearProblem
 from .k_epsilon import STANDARD, KEpsilonCoefficients, eddy_viscosity, eps_sink_rate, eps_source
 from .k_epsilon import k_sink_rate, production, strain_rate
 
+KOLMOGOROV_C_T = 6.0
+"""C_T of the Kolmogorov bound on the time scale, T = max(k/eps, C_T (nu/eps)^1/2) (Durbin 1991)."""
 C3_EPS = 1.2
 """C_3eps of the particle interaction term of the epsilon equation (Elghobashi & Abou-Arab 1983)."""
 LU = {"ksp_type": "preonly", "pc_type": "lu"}
@@ -93,13 +102,15 @@ class KEpsilonStep:
         p_k = production(mu_t, strain_rate(ufl.grad(u)))
         if production_limit is not None:   # Menter (1994): P_k <= limit rho eps, where strain is extreme
             p_k = ufl.min_value(p_k, float(production_limit) * rho * e_l)
-        k_sink, eps_sink = k_sink_rate(rho, k_l, e_l), eps_sink_rate(rho, self.k, e_l, c)
+        # the turbulence time scale k/eps bounded below by the Kolmogorov scale (module docstring)
+        k_l_bounded, k_bounded = (ufl.max_value(kk, KOLMOGOROV_C_T * ufl.sqrt(mu / rho * e_l)) for kk in (k_l, self.k))
+        k_sink, eps_sink = k_sink_rate(rho, k_l_bounded, e_l), eps_sink_rate(rho, k_bounded, e_l, c)
         if interaction is not None:   # particles that do not follow the gas's fluctuations (module docstring)
             beta = _coefficient(mesh, interaction)
             k_sink = k_sink + 2.0 * beta / alpha
             eps_sink = eps_sink + C3_EPS * 2.0 * beta / alpha
         k_forms = self._forms(k_n, u, alpha, rho, mu + mu_t / c.sigma_k, k_sink, p_k)
-        eps_forms = self._forms(e_n, u, alpha, rho, mu + mu_t / c.sigma_eps, eps_sink, eps_source(self.k, e_l, p_k, c))
+        eps_forms = self._forms(e_n, u, alpha, rho, mu + mu_t / c.sigma_eps, eps_sink, eps_source(k_bounded, e_l, p_k, c))
         opts = LU if petsc_options is None else petsc_options
         self._k_problem = LinearProblem(*k_forms, bcs=list(k_bcs), u=self.k, petsc_options=opts)
         self._eps_problem = LinearProblem(*eps_forms, bcs=list(eps_bcs), u=self.eps, petsc_options=opts)

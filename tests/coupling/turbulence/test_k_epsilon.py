@@ -1,7 +1,8 @@
 """The standard k-epsilon model's pieces (coupling.turbulence): the Launder & Spalding (1974)
 coefficients and their validation, the eddy viscosity and production (numpy and UFL), the inlet k
 and epsilon against the hand formulas of the Fluent and OpenFOAM convention, and the step of
-coupling.turbulence.k_epsilon_step in homogeneous shear against the model's ODEs."""
+coupling.turbulence.k_epsilon_step in homogeneous shear and under the Kolmogorov bound of its time
+scale against the model's ODEs."""
 import dataclasses
 import math
 
@@ -107,6 +108,41 @@ def test_the_step_in_homogeneous_shear_follows_the_model_odes():
         errors.append(abs(model.k.x.array.mean() - k_ode) / k_ode)
     assert errors[1] < 0.01, errors
     assert 1.7 < errors[0] / errors[1] < 2.3, errors
+
+
+DURBIN_C_T = 6.0   # Durbin (1991): T = max(k/eps, C_T (nu/eps)^1/2)
+
+
+def test_the_time_scale_is_bounded_by_the_kolmogorov_scale():
+    """Uniform k far below the Kolmogorov bound (k0 = 1e-10 m2/s2 beside eps0 = 1 m2/s3, nu =
+    1.5e-5 m2/s: k0/eps0 = 1e-10 s against C_T (nu/eps0)^1/2 = 2.3e-2 s), at rest: with
+    T = max(k/eps, C_T (nu/eps)^1/2) the model is dk/dt = -k/T and deps/dt = -C_2 eps/T, integrated by
+    scipy; the step follows it within 1 % at 400 steps, first order. Without the bound the rates
+    would be eps/k = 1e10 1/s and k would vanish (checked on 2026-12-23: C_T = 1e-12 fails with a
+    relative error of 1.0, C_T = 3 with 0.64)."""
+    rho, mu = 1.2, 1.8e-5
+    nu, k0, eps0, t_end = mu / rho, 1e-10, 1.0, 0.05
+
+    def rhs(_, y):
+        k, eps = y
+        T = max(k / eps, DURBIN_C_T * math.sqrt(nu / eps))
+        return [-k / T, -1.92 * eps / T]
+
+    k_ode, eps_ode = solve_ivp(rhs, (0.0, t_end), [k0, eps0], method="LSODA", rtol=1e-11, atol=1e-30).y[:, -1]
+    box = mesh.create_unit_square(MPI.COMM_SELF, 2, 2)
+    space = fem.FunctionSpace(box, ("Lagrange", 1))
+    errors = []
+    for steps in (200, 400):
+        model = KEpsilonStep(space, np.zeros(2), 1.0, rho, mu, t_end / steps, k_min=1e-30, eps_min=1e-30)
+        model.set_state(k0, eps0)
+        for _ in range(steps):
+            model.step()
+        k, eps = model.k.x.array.mean(), model.eps.x.array.mean()
+        assert abs(eps / eps_ode - 1.0) < 0.01, (eps, eps_ode)
+        errors.append(abs(k - k_ode) / k_ode)
+    assert errors[1] < 0.01, errors
+    assert 1.7 < errors[0] / errors[1] < 2.3, errors
+    assert k_ode > 0.1 * k0   # the bound acts: eps/k0 = 1e10 1/s would have taken k to nothing
 
 
 def test_the_step_refuses_a_space_other_than_p1():
