@@ -48,6 +48,7 @@ from petsc4py import PETSc
 
 from coupling.boundary.inlet_schedule import inlet_fraction
 from coupling.fem import fast_assembly
+from coupling.fem.jit import JIT_OPTIONS
 from coupling import krylov
 from coupling import interpolate as ip
 from coupling.params import GasParams
@@ -70,27 +71,8 @@ from meshes.tags import INLET, OUTLET, WALL
 # splitting and discretisation errors of the step (O(dt), O(h^2) on cells of 4 d_p).
 RTOL = {"gmres": 1e-10, "cg": 1e-10, "gmres_sor": 1e-9, "cg_jacobi": 1e-9}
 
-# C compiler flags of the gas forms' FFCx kernels: -O3 -march=native makes the P2 predictor's
-# element kernel about 1.4x faster than dolfinx's default -O2 (zhao2008-slot, 2,444 cells: 1.9 ->
-# 1.36 ms); the element tensors change in the last bits only (fused multiply-adds). The host tag
-# enters FFCx's module signature, so a kernel cache shared between machines never hands one CPU
-# code compiled for another.
-def _host_tag():
-    import hashlib
-    import platform
-    try:
-        with open("/proc/cpuinfo") as f:
-            info = "".join(sorted({line for line in f if line.startswith(("model name", "flags"))}))
-    except OSError:
-        info = platform.processor()
-    return hashlib.sha1((platform.machine() + info).encode()).hexdigest()[:12]
-
-
-JIT_OPTIONS = {"cffi_extra_compile_args": ["-O3", "-march=native", "-g0", f"-DSPOUTBED_HOST_{_host_tag()}"]}
-
-
 def _form(form):
-    """fem.form with the gas kernels' compiler flags (JIT_OPTIONS)."""
+    """fem.form with the gas kernels' compiler flags (coupling.fem.jit.JIT_OPTIONS)."""
     return fem.form(form, jit_params=JIT_OPTIONS)
 
 

@@ -198,8 +198,7 @@ def k_epsilon_homogeneous_shear(shear_rate=10.0, k0=1.0, eps0=10.0, alpha=0.8, r
 
 # ----------------------------------------------------------------------------- the free plane jet
 PLANE_JET_SPREADING_RATE = 0.10
-"""S = d y_1/2/dz of the self-similar plane jet as measured (Pope 2000, ch. 5.2, from Heskestad 1965
-and Bradbury 1965: about 0.10; 0.10-0.11 across the experiments)."""
+"""S = d y_1/2/dz of the self-similar plane jet as measured (Pope 2000, ch. 5.2: about 0.10)."""
 
 
 def jet_rows(coords, w, slot, stations):

@@ -53,6 +53,8 @@ import ufl
 from dolfinx import fem
 from dolfinx.fem.petsc import LinearProblem
 
+from coupling.fem.jit import JIT_OPTIONS
+
 from .k_epsilon import STANDARD, KEpsilonCoefficients, eddy_viscosity, eps_sink_rate, eps_source
 from .k_epsilon import k_sink_rate, production, strain_rate
 
@@ -112,8 +114,9 @@ class KEpsilonStep:
         k_forms = self._forms(k_n, u, alpha, rho, mu + mu_t / c.sigma_k, k_sink, p_k)
         eps_forms = self._forms(e_n, u, alpha, rho, mu + mu_t / c.sigma_eps, eps_sink, eps_source(k_bounded, e_l, p_k, c))
         opts = LU if petsc_options is None else petsc_options
-        self._k_problem = LinearProblem(*k_forms, bcs=list(k_bcs), u=self.k, petsc_options=opts)
-        self._eps_problem = LinearProblem(*eps_forms, bcs=list(eps_bcs), u=self.eps, petsc_options=opts)
+        self._k_problem = LinearProblem(*k_forms, bcs=list(k_bcs), u=self.k, petsc_options=opts, jit_params=JIT_OPTIONS)
+        self._eps_problem = LinearProblem(*eps_forms, bcs=list(eps_bcs), u=self.eps, petsc_options=opts,
+                                          jit_params=JIT_OPTIONS)
 
     def _forms(self, old, u, alpha, rho, diffusivity, sink_rate, source):
         """(a, L) of one equation of the module docstring, for the unknown phi:
