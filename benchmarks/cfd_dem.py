@@ -11,7 +11,8 @@ checkpoints, snapshots):
 2. ``--warmup`` gas steps untimed (numba compilation, the fast assembly's first-call check against
    dolfinx, the first neighbour build), then ``--steps`` gas steps timed;
 3. printed: wall (or CPU) seconds per simulated second and coupled particle-steps per second of the timed
-   steps, the loop's split (locate, void, gas, forces, dem) in ms per gas step, and the gas's own
+   steps, the loop's split (locate, void, gas, forces, dem) in ms per gas step, the DEM part's
+   nanoseconds per particle-step (to set beside `spoutbed bench dem` on a bed of the same size), and the gas's own
    split (coupling.gas_vans.VansGas.split: assembly and solve ms and Krylov iterations per gas
    step of its predictor, pressure and correction systems), with the load average before and
    after (the machine may be shared: compare figures of one sitting). ``--clock cpu`` times every
@@ -109,6 +110,8 @@ def measure(loop, sim, steps, warmup):
         "steps": steps, "warmup": warmup, "elapsed_s": elapsed, "simulated_s": simulated,
         "elapsed_s_per_simulated_s": elapsed / simulated,
         "coupled_particle_steps_per_s": sim.n * (loop.dem_substeps - dem0) / elapsed,   # steps cut by numerics.cfl
+        # the DEM part alone, per particle-step: comparable with `spoutbed bench dem` on a bed of this size
+        "dem_ns_per_particle_step": 1e9 * (loop.timing["dem"] - timing0["dem"]) / (sim.n * (loop.dem_substeps - dem0)),
         "cells": loop.n_cells, "particles": sim.n, "substeps": loop.params.substeps,
         "gas_dt_s": float(gas.dt.value), "load": [load0, load1],
         "loop_ms_per_step": {k: (loop.timing[k] - timing0[k]) * per for k in PARTS},
@@ -127,7 +130,8 @@ def show(r, log=print):
         f"simulated s, "
         f"{r['coupled_particle_steps_per_s']:.3e} coupled particle-steps/s; load {r['load'][0]:.2f} -> "
         f"{r['load'][1]:.2f}")
-    log("  loop, ms per gas step: " + ", ".join(f"{k} {v:.2f} ({100 * v / total:.0f} %)" for k, v in loop_ms.items()))
+    log("  loop, ms per gas step: " + ", ".join(f"{k} {v:.2f} ({100 * v / total:.0f} %)" for k, v in loop_ms.items())
+        + f"; the DEM part {r['dem_ns_per_particle_step']:.0f} ns per particle-step (bench dem prints its own)")
     systems = ("predictor", "pressure", "correction")
     log("  gas, ms per gas step: " + "; ".join(
         f"{s} assemble {g[s + '_assemble']:.2f} solve {g[s + '_solve']:.2f} ({g[s + '_iterations']:.1f} iterations)"
