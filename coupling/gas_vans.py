@@ -27,7 +27,9 @@ linearly) and eps_in = int_inlet eps ds / |inlet| the mean void fraction on the 
 volume flux int_inlet eps u.n ds = -U |inlet| is the orifice's whatever the particles resting on
 it (the gas comes through the open orifice, eps = 1 there; seed 003 section 3: U_in = 85 m/s
 through the 2 mm x 20 mm orifice). OUTLET p = 0 with backflow
-stabilisation, WALL no-slip or slip (penalty on u.n). 2D planar meshes (x-z).
+stabilisation, WALL no-slip, slip (penalty on u.n) or, with the k-epsilon gas, standard wall
+functions (the penalty and the log-law wall shear of coupling.turbulence.wall_function). 2D planar
+meshes (x-z).
 
 Turbulence (GasParams.turbulence, effect turbulence-k-epsilon; off by default and then not built):
 the k-epsilon model of coupling.turbulence.gas_model with the gas fraction eps and the exchange
@@ -53,6 +55,7 @@ from coupling import krylov
 from coupling import interpolate as ip
 from coupling.params import GasParams
 from coupling.turbulence.gas_model import GasTurbulence
+from coupling.turbulence.wall_function import shear_coefficient
 from meshes.tags import INLET, OUTLET, WALL
 
 
@@ -245,6 +248,11 @@ class _ComponentwiseMass:
         self.solve_s += time.perf_counter() - t1
 
 
+def _tangential(w, n):
+    """w - (w . n) n: the part of w along the boundary."""
+    return w - ufl.dot(w, n) * n
+
+
 def inlet_normal(msh, facet_tags):
     """Mean outward unit normal of the INLET facets (the jet enters along its opposite)."""
     ds = ufl.Measure("ds", domain=msh, subdomain_data=facet_tags)
@@ -354,8 +362,36 @@ class VansGas:
         fdim = self.mesh.topology.dim - 1
         inlet = fem.locate_dofs_topological(self.Q, fdim, facet_tags.indices[facet_tags.values == INLET])
         prm = self.params
+        walls, distance = (self._wall_nodes(facet_tags) if prm.wall == "wall-function" else (None, None))
         return GasTurbulence(self.mesh, self.u, self.eps, prm.rho_g, prm.mu_g, self.beta, prm.turbulence,
-                             inlet, self.inlet_superficial_speed)
+                             inlet, self.inlet_superficial_speed, wall_dofs=walls, wall_distance=distance)
+
+    def _wall_nodes(self, facet_tags):
+        """(P1 dofs of the WALL facets, y_p at each): y_p = |cell|/|facet| on a wall facet (half the
+        height of its cell over it), averaged over the wall at each dof with the weights of the
+        P1 test function (int_wall y_p q ds / int_wall q ds)."""
+        fdim = self.mesh.topology.dim - 1
+        dofs = fem.locate_dofs_topological(self.Q, fdim, facet_tags.indices[facet_tags.values == WALL])
+        ds = ufl.Measure("ds", domain=self.mesh, subdomain_data=facet_tags)
+        q = ufl.TestFunction(self.Q)
+        y_p = self._wall_distance(degree=1)   # k and eps are P1: their nodes are h apart
+        sums = [assemble_vector(fem.form(w * q * ds(WALL))) for w in (y_p, 1.0)]
+        for vec in sums:
+            vec.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
+        return dofs, sums[0].array[dofs] / sums[1].array[dofs]
+    def _wall_distance(self, degree=None):
+        """y_p of the wall functions (UFL, on wall facets): half the spacing of a field's nodes over the
+        wall, |cell|/|facet| divided by the field's degree (the wall cell's height h is 2 |cell|/|facet|;
+        the nodes of a degree-p field are h/p apart), the first cell centre's distance of a
+        finite-volume code whose cells are that spacing high. ``degree``: the velocity's by default."""
+        return ufl.CellVolume(self.mesh) / ufl.FacetArea(self.mesh) / (degree or self.params.degree)
+
+    def _wall_shear_coefficient(self, n):
+        """rho u_tau/u+(y_p+) with u_tau = C_mu^(1/4) k^(1/2) of the previous step and y_p = |cell|/|facet|
+        (coupling.turbulence.wall_function)."""
+        from coupling.turbulence.k_epsilon import STANDARD
+        y_p = self._wall_distance()
+        return shear_coefficient(self.rho, self.turbulence.k_eps.k, self.mu / self.rho, y_p, STANDARD.c_mu)
 
     def effective_viscosity(self):
         """mu, or mu + mu_t with the k-epsilon gas (Pa s): the viscosity of tau and of SUPG."""
@@ -396,8 +432,10 @@ class VansGas:
             tau_s = 1.0 / ufl.sqrt((2.0 / dt) ** 2 + (2.0 * speed / h) ** 2 + (4.0 * nu / h ** 2) ** 2
                                    + (beta / (rho * eps)) ** 2)
             F += tau_s * ufl.inner(residual, ufl.dot(ufl.grad(v), u_n)) * dx
-        if prm.wall == "slip":
+        if prm.wall in ("slip", "wall-function"):
             F += prm.wall_penalty * mu * eps / h * ufl.dot(u, n) * ufl.dot(v, n) * ds(WALL)
+        if prm.wall == "wall-function":   # the log-law wall shear, implicit in u, coefficient lagged
+            F += eps * self._wall_shear_coefficient(n) * ufl.inner(_tangential(u, n), v) * ds(WALL)
         fast = prm.linear_solver == "iterative"
         self.predictor = _Linear(ufl.lhs(F), ufl.rhs(F), self.bcs_u, self.u_star,
                                  "gmres" if prm.linear_solver == "iterative" else "lu", fast=fast,

@@ -18,7 +18,7 @@ from coupling.turbulence.params import GasKEpsilon
 from meshes.parameter_fields import check_declared, declared, fail
 
 MODELS = ("A", "B")
-WALLS = ("no-slip", "slip")
+WALLS = ("no-slip", "slip", "wall-function")
 VOID_METHODS = ("centres", "smoothed")
 
 
@@ -56,7 +56,8 @@ class GasParams:
     the inlet do not throttle the inflow) reached by a linear ramp over ramp_time s (0: at once), or
     following inlet_schedule, points (t s, fraction of inlet_velocity -) joined linearly
     (coupling.boundary.inlet_schedule);
-    wall "no-slip" or "slip" (u.n = 0 by a penalty); depth m of the pseudo-2D bed (enters only
+    wall "no-slip", "slip" (u.n = 0 by a penalty) or "wall-function" (u.n = 0 by the penalty and the
+    log-law wall shear of the k-epsilon gas, coupling.turbulence.wall_function; needs turbulence); depth m of the pseudo-2D bed (enters only
     the cell volumes of the void fraction); gravity m/s2 along -z; dt s the gas step, adapted to
     cfl_target between dt_min and dt_max when adaptive; degree 2 (P2-P1 Taylor-Hood) or 1 (P1-P1,
     stabilised by the splitting); supg: residual-based streamline upwinding of the predictor;
@@ -100,6 +101,8 @@ class GasParams:
             _fail(self, "inlet_schedule", broken, self.inlet_schedule)
         _one_of(self, "model", MODELS)
         _one_of(self, "wall", WALLS)
+        if self.wall == "wall-function" and self.turbulence is None:
+            _fail(self, "wall", "'wall-function' needs the k-epsilon gas (turbulence)", self.wall)
         _one_of(self, "linear_solver", ("iterative", "direct"))
         if self.degree not in (1, 2):
             _fail(self, "degree", "must be 1 (P1-P1) or 2 (P2-P1)", self.degree)

@@ -14,6 +14,10 @@ typed here from the papers (never the code's own functions or coefficients).
   ch. 5.2): the spreading rate S = d y_1/2/dz against the measured 0.10, the centreline decay
   U_0 ~ (z - z_0)^-1/2 that self-similarity with a conserved momentum flux implies, and that
   momentum flux along the jet.
+- ``k_epsilon_channel`` (slow): a turbulent plane channel through the CFD-DEM gas with standard wall
+  functions (walls "wall-function", coupling.turbulence.wall_function), long enough to develop:
+  the skin friction from the developed pressure gradient against Dean's (1978) correlation
+  c_f = 0.073 Re^-1/4, and the mean velocity near the wall against the log law.
 
 Same contract as coupling/verification.py (``CASES``, ``SLOW``; records of
 meshes.verification_record); studies/runs/verify.py adds these to the ``coupling`` suite.
@@ -289,6 +293,99 @@ def k_epsilon_plane_jet(meshes=((20, 40), (40, 80)), jet_speed=10.0, slot=0.01, 
     return records
 
 
+# ----------------------------------------------------------------------------- the turbulent channel
+def dean_skin_friction(reynolds):
+    """c_f = tau_w/(rho U_b^2/2) = 0.073 Re^-1/4, Re = 2 h U_b/nu of a plane channel of half height h
+    (Dean 1978; Pope 2000, ch. 7.3)."""
+    return 0.073 * reynolds ** -0.25
+
+
+def channel_flow(nx, nz, speed, half_height, length, t_end, intensity=0.05):
+    """The CFD-DEM gas (no particles, no gravity) in a plane channel of half height ``half_height``
+    and ``length`` half heights (meshes.rectangle.tagged_rectangle: uniform inflow at ``speed`` m/s,
+    open outlet, walls on both sides with the standard wall functions of the k-epsilon gas; inlet
+    intensity ``intensity``, l = 0.07 of the hydraulic diameter 4 h), nx x nz cells, run to ``t_end``
+    s at CFL 0.8. Returns the VansGas."""
+    from coupling.gas_vans import VansGas
+    from coupling.params import GasParams
+    from coupling.turbulence.params import GasKEpsilon
+    from meshes.rectangle import tagged_rectangle
+    msh, tags = tagged_rectangle(2.0 * half_height, length * half_height, nx, nz)
+    params = GasParams(rho_g=1.2, mu_g=1.8e-5, inlet_velocity=speed, ramp_time=0.01, wall="wall-function",
+                       gravity=0.0, dt=1e-4, adaptive=True, cfl_target=0.8, dt_min=1e-7, dt_max=2e-3,
+                       depth=half_height, turbulence=GasKEpsilon(intensity, 0.07 * 4.0 * half_height))
+    gas = VansGas(msh, tags, params)
+    while gas.time < t_end:
+        gas.step()
+    return gas
+
+
+def _row_mean(coords, values, z, tol):
+    return float(values[np.abs(coords[:, 1] - z) < tol].mean())
+
+
+def k_epsilon_channel(meshes=((16, 200), (32, 200)), speed=10.0, half_height=0.05, length=400.0, t_end=4.0,
+                      developed=(0.6, 0.8)):
+    """A plane channel (Re = 2 h U_b/nu = 66,700) through coupling.gas_vans with the k-epsilon gas and
+    standard wall functions, 400 half heights long (the inflow develops within about half of it),
+    run to 4 s (four passes), on meshes of ``meshes`` (nx across, nz along). On the finest:
+
+    - the skin friction c_f = -h (dp/dz)/(rho U_b^2/2), dp/dz fitted over z/L in ``developed``,
+      against Dean's (1978) 0.073 Re^-1/4, within 5 % (the issue's tolerance; the standard model
+      with wall functions is expected there);
+    - that pressure gradient's change between the first and second halves of ``developed``
+      (developed flow: reported);
+    - the velocity at the two velocity nodes nearest the wall inside the flow (at z = 0.7 L) in
+      wall units against the log law u+ = ln(y+)/0.41 + 5.2 (Pope 2000, ch. 7.1), u_tau from the
+      fitted wall shear, within 5 %;
+    - c_f on the coarser meshes (reported: the mesh's effect).
+    """
+    rho, nu = 1.2, 1.8e-5 / 1.2
+    reynolds = 2.0 * half_height * speed / nu
+    expected = dean_skin_friction(reynolds)
+    records, frictions = [], []
+    for nx, nz in meshes:
+        gas = channel_flow(nx, nz, speed, half_height, length, t_end)
+        L = length * half_height
+        coords = gas.Q.tabulate_dof_coordinates()[:, :2]
+        tol = 0.5 * L / nz
+        z = np.linspace(developed[0], developed[1], 9) * L
+        pressure = np.array([_row_mean(coords, gas.p.x.array, zz, tol) for zz in z])
+        slope = np.polyfit(z, pressure, 1)[0]
+        tau_w = -half_height * slope
+        c_f = tau_w / (0.5 * rho * speed ** 2)
+        frictions.append(c_f)
+        if (nx, nz) != tuple(meshes[-1]):
+            continue
+        halves = [np.polyfit(z[i:i + 5], pressure[i:i + 5], 1)[0] for i in (0, 4)]
+        records += [record("channel skin friction c_f", c_f, expected, "-",
+                           f"Dean (1978) 0.073 Re^-1/4, Re = {reynolds:.0f}; {nx} x {nz} cells, dp/dz over z/L "
+                           f"{developed[0]:g}-{developed[1]:g}", tolerance=0.05),
+                    record("channel pressure gradient, second half / first half", halves[1] / halves[0], 1.0, "-",
+                           "developed flow", tolerance=None)]
+        u_tau = math.sqrt(tau_w / rho)
+        vcoords = gas.V.tabulate_dof_coordinates()[:gas.V.dofmap.index_map.size_local, :2]
+        w = gas.u.x.array.reshape(-1, 2)[:, 1]
+        zrow = vcoords[np.argmin(np.abs(vcoords[:, 1] - 0.7 * L)), 1]
+        row = np.isclose(vcoords[:, 1], zrow, rtol=0.0, atol=1e-12)
+        y = vcoords[row, 0] + half_height
+        for y_target in np.sort(np.unique(y[(y > 0) & (y < 0.3 * half_height)]))[:2]:
+            u = float(w[row][np.isclose(y, y_target)].mean())
+            y_plus = y_target * u_tau / nu
+            records.append(record(f"channel u+ at y+ = {y_plus:.0f}", u / u_tau, log_law(y_plus), "-",
+                                  "log law ln(y+)/0.41 + 5.2 (Pope 2000 ch. 7.1), u_tau from the wall shear",
+                                  tolerance=0.05))
+    for (nx, nz), c_f in zip(meshes[:-1], frictions[:-1]):
+        records.append(record(f"channel skin friction c_f, {nx} x {nz} mesh", c_f, expected, "-",
+                              f"the finest mesh gives {frictions[-1]:.5f}", tolerance=None))
+    return records
+
+
+def log_law(y_plus):
+    """u+ = ln(y+)/0.41 + 5.2: the log law with Pope's (2000, ch. 7.1) kappa = 0.41 and B = 5.2."""
+    return math.log(y_plus) / 0.41 + 5.2
+
+
 CASES = {"k_epsilon_decay": k_epsilon_decay, "k_epsilon_homogeneous_shear": k_epsilon_homogeneous_shear,
-         "k_epsilon_plane_jet": k_epsilon_plane_jet}
-SLOW = {"k_epsilon_plane_jet"}   # two transient jets to 0.4 s: minutes
+         "k_epsilon_plane_jet": k_epsilon_plane_jet, "k_epsilon_channel": k_epsilon_channel}
+SLOW = {"k_epsilon_plane_jet", "k_epsilon_channel"}   # transient jets and channels run to steady: minutes

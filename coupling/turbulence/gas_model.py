@@ -36,6 +36,7 @@ from coupling.turbulence.inlet import inlet_epsilon, inlet_k
 from coupling.turbulence.k_epsilon import STANDARD, strain_rate
 from coupling.turbulence.k_epsilon_step import KEpsilonStep
 from coupling.turbulence.params import GasKEpsilon  # noqa: F401  (the effect's parameters, declared there)
+from coupling.turbulence.wall_function import wall_epsilon
 
 INITIAL_K = 1e-6
 """k of the quiescent gas at the start (m2/s2)."""
@@ -58,15 +59,23 @@ class GasTurbulence:
     """k, eps and mu_t of a gas: ``step(dt, t)`` after each accepted gas step; ``eddy_viscosity``
     the DG0 Function the gas stress reads."""
 
-    def __init__(self, mesh, u_g, alpha_g, rho_g, mu_g, beta, model, inlet_dofs, inlet_speed):
+    def __init__(self, mesh, u_g, alpha_g, rho_g, mu_g, beta, model, inlet_dofs, inlet_speed, wall_dofs=None,
+                 wall_distance=None):
         """``u_g``, ``alpha_g``: the gas velocity and fraction of the accepted state (Functions or UFL
         expressions, read when ``step`` runs); ``beta``: the gas-particle exchange coefficient of that
         state (UFL, kg/m3/s); ``model``: GasKEpsilon; ``inlet_dofs``: the P1 dofs of the inlet
-        facets; ``inlet_speed``: t -> U(t) (m/s)."""
+        facets; ``inlet_speed``: t -> U(t) (m/s); ``wall_dofs``: the P1 dofs of walls that carry
+        standard wall functions (coupling.turbulence.wall_function: eps there from the k of the
+        step before and the distance y_p of each, ``wall_distance`` (m); zero flux of k), or None
+        (zero flux of both at every wall)."""
         self.model, self._inlet_speed = model, inlet_speed
         space = fem.FunctionSpace(mesh, ("Lagrange", 1))
         self._k_in, self._eps_in = fem.Constant(mesh, 0.0), fem.Constant(mesh, 0.0)
         bcs = ([fem.dirichletbc(self._k_in, inlet_dofs, space)], [fem.dirichletbc(self._eps_in, inlet_dofs, space)])
+        self._wall_dofs, self._wall_distance = wall_dofs, wall_distance
+        if wall_dofs is not None:   # before the inlet's: the inlet's value wins on the corners
+            self._eps_wall = fem.Function(space)
+            bcs[1].insert(0, fem.dirichletbc(self._eps_wall, wall_dofs))
         self.k_eps = KEpsilonStep(space, u_g, alpha_g, rho_g, mu_g, dt=1.0, k_bcs=bcs[0], eps_bcs=bcs[1],
                                   interaction=beta, production_limit=PRODUCTION_LIMIT)
         self.eddy_viscosity = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="gas_eddy_viscosity")
@@ -84,6 +93,10 @@ class GasTurbulence:
         k_in = inlet_k(self._inlet_speed(t), self.model.intensity)
         self._k_in.value = max(k_in, INITIAL_K)
         self._eps_in.value = inlet_epsilon(float(self._k_in.value), self.model.length_scale)
+        if self._wall_dofs is not None:
+            k_wall = self.k_eps.k.x.array[self._wall_dofs]
+            self._eps_wall.x.array[self._wall_dofs] = np.maximum(
+                wall_epsilon(k_wall, self._wall_distance, STANDARD.c_mu), self.k_eps.eps_min)
         self.k_eps.dt.value = dt
         self.k_eps.step()
         self._update_viscosity()
