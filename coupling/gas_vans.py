@@ -55,6 +55,7 @@ from coupling import krylov
 from coupling import interpolate as ip
 from coupling.params import GasParams
 from coupling.turbulence.gas_model import GasTurbulence
+from coupling.turbulence.k_epsilon import STANDARD
 from coupling.turbulence.wall_function import shear_coefficient
 from meshes.tags import INLET, OUTLET, WALL
 
@@ -367,8 +368,8 @@ class VansGas:
                              inlet, self.inlet_superficial_speed, wall_dofs=walls, wall_distance=distance)
 
     def _wall_nodes(self, facet_tags):
-        """(P1 dofs of the WALL facets, y_p at each): y_p = |cell|/|facet| on a wall facet (half the
-        height of its cell over it), averaged over the wall at each dof with the weights of the
+        """(P1 dofs of the WALL facets, y_p at each): y_p of the P1 fields (_wall_distance, |cell|/|facet|:
+        half the height of the wall cell), averaged over the wall at each dof with the weights of the
         P1 test function (int_wall y_p q ds / int_wall q ds)."""
         fdim = self.mesh.topology.dim - 1
         dofs = fem.locate_dofs_topological(self.Q, fdim, facet_tags.indices[facet_tags.values == WALL])
@@ -379,6 +380,7 @@ class VansGas:
         for vec in sums:
             vec.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
         return dofs, sums[0].array[dofs] / sums[1].array[dofs]
+
     def _wall_distance(self, degree=None):
         """y_p of the wall functions (UFL, on wall facets): half the spacing of a field's nodes over the
         wall, |cell|/|facet| divided by the field's degree (the wall cell's height h is 2 |cell|/|facet|;
@@ -386,10 +388,9 @@ class VansGas:
         finite-volume code whose cells are that spacing high. ``degree``: the velocity's by default."""
         return ufl.CellVolume(self.mesh) / ufl.FacetArea(self.mesh) / (degree or self.params.degree)
 
-    def _wall_shear_coefficient(self, n):
-        """rho u_tau/u+(y_p+) with u_tau = C_mu^(1/4) k^(1/2) of the previous step and y_p = |cell|/|facet|
-        (coupling.turbulence.wall_function)."""
-        from coupling.turbulence.k_epsilon import STANDARD
+    def _wall_shear_coefficient(self):
+        """rho u_tau/u+(y_p+) with u_tau = C_mu^(1/4) k^(1/2) of the previous step and y_p of the
+        velocity's nodes (_wall_distance; coupling.turbulence.wall_function)."""
         y_p = self._wall_distance()
         return shear_coefficient(self.rho, self.turbulence.k_eps.k, self.mu / self.rho, y_p, STANDARD.c_mu)
 
@@ -435,7 +436,7 @@ class VansGas:
         if prm.wall in ("slip", "wall-function"):
             F += prm.wall_penalty * mu * eps / h * ufl.dot(u, n) * ufl.dot(v, n) * ds(WALL)
         if prm.wall == "wall-function":   # the log-law wall shear, implicit in u, coefficient lagged
-            F += eps * self._wall_shear_coefficient(n) * ufl.inner(_tangential(u, n), v) * ds(WALL)
+            F += eps * self._wall_shear_coefficient() * ufl.inner(_tangential(u, n), v) * ds(WALL)
         fast = prm.linear_solver == "iterative"
         self.predictor = _Linear(ufl.lhs(F), ufl.rhs(F), self.bcs_u, self.u_star,
                                  "gmres" if prm.linear_solver == "iterative" else "lu", fast=fast,
