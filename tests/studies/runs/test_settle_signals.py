@@ -88,13 +88,14 @@ def test_sigint_checkpoints_in_process_and_exits_130(tmp_path, monkeypatch, caps
         return settle(sim, *args, between=hook, **kwargs)
     monkeypatch.setattr(dem_bed, "settle", interrupted_after)
     out = tmp_path / "bed"
+    before = signal.getsignal(signal.SIGINT)   # Python's default handler, or SIG_IGN under nohup/&
     with pytest.raises(SystemExit) as stopped:
         main(["settle", "zhao2008-slot", *SMALL, *NO_PERIODIC, "--out", str(out)])
     assert stopped.value.code == 130
     lines = capsys.readouterr().err.replace("\r", "\n").strip().splitlines()
     assert lines[-1].startswith("spoutbed: interrupted (SIGINT): settling checkpoint at step 2000 ")
     assert int(_state(out / "checkpoint.npz")["step"]) == 2000
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is before   # restored as it was
 
 
 def test_a_checkpoint_of_another_bed_or_seed_is_refused(tmp_path, monkeypatch, capsys):
