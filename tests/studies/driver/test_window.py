@@ -52,6 +52,24 @@ def test_keys_away_from_their_default_and_effects_still_tell_another_run():
     assert "end_time" in RESUMABLE["numerics"]
 
 
-def test_both_fingerprints_are_accepted_on_resume():
-    scene = _scene()
+def test_a_checkpoint_with_the_older_all_keys_fingerprint_resumes(tmp_path, monkeypatch):
+    """A checkpoint written with legacy_fingerprint (as every checkpoint before 2026-12-24) is resumed
+    by studies.driver.folder.check_resumable; one with neither fingerprint is refused."""
+    import pytest
+    from test_driver_loop import Falling, scene_of
+    import studies.driver.loop as loop
+    from studies.errors import SceneError
+    scene = scene_of()
+    for name, written, accepted in (("legacy", legacy_fingerprint, True), ("foreign", lambda sc: "0" * 16, False)):
+        out = tmp_path / name
+        monkeypatch.setattr(loop, "fingerprint", written)
+        with pytest.raises(SystemExit):
+            loop.drive(scene, out, Falling(scene, signal_at=7), log=lambda m: None)
+        monkeypatch.setattr(loop, "fingerprint", fingerprint)
+        if accepted:
+            loop.drive(scene, out, Falling(scene), resume=True, log=lambda m: None)
+            assert (out / "result.nc").exists()
+        else:
+            with pytest.raises(SceneError, match="^--resume: .*another scene"):
+                loop.drive(scene, out, Falling(scene), resume=True, log=lambda m: None)
     assert fingerprints(scene) == (fingerprint(scene), legacy_fingerprint(scene))
