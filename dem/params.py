@@ -22,10 +22,10 @@ from typing import Optional, Union
 
 import numpy as np
 
-from meshes.parameter_fields import check_declared, declared, fail
+from meshes.parameter_fields import UP_TO_ONE, check_declared, declared, fail
 
 POSITIVE, NON_NEGATIVE = ("positive",), ("non_negative",)
-RESTITUTION = ("range", 0, 1, "(]")
+RESTITUTION = UP_TO_ONE
 POISSON = ("range", -1, 0.5, "()")
 """Rules of meshes.parameter_fields."""
 

@@ -26,6 +26,9 @@ import math
 
 _TEXT = {"positive": "must be > 0", "non_negative": "must be >= 0"}
 
+UP_TO_ONE = ("range", 0, 1, "(]")
+"""The rule of a number in (0, 1]: a restitution coefficient, a turbulence intensity."""
+
 
 _NOT_GIVEN = object()
 

@@ -17,7 +17,7 @@ from typing import Optional, Union
 
 from coupling.closures.drag import DRAG_LAWS
 from meshes import parameter_fields
-from meshes.parameter_fields import ParameterError, declared
+from meshes.parameter_fields import UP_TO_ONE, ParameterError, declared
 from coupling.boundary.inlet_schedule import check_schedule, inlet_fraction
 from coupling.turbulence.params import GasKEpsilon  # noqa: F401  (the gas effect both models share)
 
@@ -50,8 +50,7 @@ def check_declared(obj):
 
 
 OPEN_FRACTION = ("range", 0.0, 1.0, "()")
-UP_TO_ONE = ("range", 0, 1, "(]")
-"""Rules of meshes.parameter_fields: a fraction in (0, 1); a restitution or intensity in (0, 1]."""
+"""Rule of meshes.parameter_fields: a fraction in (0, 1) (UP_TO_ONE, (0, 1], comes from there)."""
 
 
 def _friction_packing_limit(doc):

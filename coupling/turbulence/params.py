@@ -4,9 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from meshes.parameter_fields import check_declared, declared
-
-UP_TO_ONE = ("range", 0, 1, "(]")
+from meshes.parameter_fields import UP_TO_ONE, check_declared, declared
 
 
 @dataclass(frozen=True)
