@@ -1,7 +1,7 @@
 """`spoutbed run SCENE --model dem` with the k-epsilon gas (effect turbulence-k-epsilon in the CFD-DEM
 gas, coupling.turbulence.gas_model through coupling.gas_vans): the eddy viscosity is written as a
 field of result.nc, the run resumes from its checkpoint as a straight run goes, and the k-epsilon
-step's cost is in the gas split; without the effect nothing of it is built or written."""
+step's cost is in the gas split; without the effect the gas gets no turbulence parameters (so none of it is built)."""
 import json
 
 import numpy as np
@@ -40,7 +40,7 @@ def test_the_k_epsilon_gas_writes_mu_t_resumes_and_costs_its_split(tmp_path):
     assert np.nanmax(np.abs(a["gas_viscosity_turbulent"].values - ref)) <= 1e-6 * scale
 
 
-def test_a_laminar_cfd_dem_gas_builds_and_writes_nothing_of_it():
+def test_the_cfd_dem_gas_gets_turbulence_parameters_only_when_the_scene_switches_it_on():
     from studies.scene.coupling_params import coupling_params
     from studies.scene.scene import load_scene
     assert coupling_params(load_scene("zhao2008-slot", [], models=("dem",))).gas.turbulence is None
