@@ -27,18 +27,24 @@ parameter tau:
 with the six conditions m(0) = 0, m(H) = alpha_mean H, tau = c_w s at y = 0, tau = -c_w s at y = H,
 -q = c_w s^2 - D_w at y = 0 and q = c_w s^2 - D_w at y = H.
 
-The closures are the caller's, plain functions of (alpha, Theta) on numpy arrays (``closures`` below);
-``PublishedClosures`` holds those of the zhao2008-slot scene written out from the papers (nothing
-here calls tfm/closures). The derivatives of p_s are central differences (relative step 1e-6).
+The closures are the caller's, plain functions of (alpha, Theta) on numpy arrays (``closures`` below;
+the wall shear also of the slip s, for a specularity that depends on it); ``PublishedClosures`` holds
+those of the zhao2008-slot scene written out from the papers. Nothing here calls tfm/closures but
+the parts of Li & Benyahia's (2012) specularity (k, the fit of phi_0, the two branches), which
+tests/tfm/published_closures.py checks against its own copy of the paper's formulas. The
+derivatives of p_s are central differences (relative step 1e-6).
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 from types import SimpleNamespace
+from typing import Optional
 
 import numpy as np
 from scipy.integrate import solve_bvp
+
+from tfm.closures.johnson_jackson_wall import li_benyahia_branches, li_benyahia_parts
 
 BVP_TOL = 1e-9
 """solve_bvp's relative collocation residual (the solution changes by < 1e-9 of its scale below 1e-7)."""
@@ -56,6 +62,9 @@ class PublishedClosures:
     specularity: float = 0.4
     e_wall: float = 0.9
     viscosity_floor: float = 0.0
+    friction_wall: Optional[float] = None
+    """mu_w: when given, the specularity of Li & Benyahia (2012) from mu_w, e_wall and the slip ratio
+    in place of ``specularity``."""
 
     def g0(self, a):
         """[1 - (alpha/alpha_max)^(1/3)]^-1 (Lun et al. 1984; Ogawa et al. 1980)."""
@@ -89,10 +98,21 @@ class PublishedClosures:
         """gamma = 12 (1 - e^2) alpha^2 rho_s g0 Theta^(3/2) / (d sqrt(pi)) (Lun et al. 1984)."""
         return 12.0 * (1.0 - self.e ** 2) * a ** 2 * self.rho_s * self.g0(a) * theta ** 1.5 / (self.d * math.sqrt(math.pi))
 
-    def wall_shear(self, a, theta):
-        """c_w = pi sqrt(3) phi' alpha rho_s g0 sqrt(Theta) / (6 alpha_max) (Johnson & Jackson 1987)."""
-        return math.pi * math.sqrt(3.0) * self.specularity * a * self.rho_s * self.g0(a) * np.sqrt(theta) / (
-            6.0 * self.alpha_max)
+    def wall_specularity(self, theta, slip):
+        """phi': ``specularity``, or with ``friction_wall`` phi'(|slip| / sqrt(3 Theta)) of Li & Benyahia
+        (2012) (tfm.closures.johnson_jackson_wall)."""
+        if self.friction_wall is None:
+            return self.specularity
+        k, phi0, r_star = li_benyahia_parts(self.friction_wall, self.e_wall)
+        r = np.abs(slip) / np.sqrt(3.0 * theta)
+        linear, sliding = li_benyahia_branches(r, k, phi0, r_star, np.maximum)
+        return np.where(r <= r_star, linear, sliding)
+
+    def wall_shear(self, a, theta, slip=0.0):
+        """c_w = pi sqrt(3) phi' alpha rho_s g0 sqrt(Theta) / (6 alpha_max) (Johnson & Jackson 1987), phi'
+        of ``wall_specularity`` at the solids' ``slip`` past the wall (m/s)."""
+        return (math.pi * math.sqrt(3.0) * self.wall_specularity(theta, slip) * a * self.rho_s * self.g0(a)
+                * np.sqrt(theta) / (6.0 * self.alpha_max))
 
     def wall_dissipation(self, a, theta):
         """D_w = sqrt(3) pi (1 - e_w^2) alpha rho_s g0 Theta^(3/2) / (4 alpha_max) (Johnson & Jackson 1987)."""
@@ -129,7 +149,7 @@ def couette(closures, height, alpha_mean, u_bottom, u_top, points=41, tol=BVP_TO
 
     def wall_flux(Y, u_wall):
         u, theta, _, a, _ = Y
-        c_w = closures.wall_shear(a, theta)
+        c_w = closures.wall_shear(a, theta, u - u_wall)
         return c_w * (u - u_wall), c_w * (u - u_wall) ** 2 - closures.wall_dissipation(a, theta)
 
     def bc(Y0, YH, params):

@@ -46,7 +46,7 @@ from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.solids_pressure import solids_pressure_lun
 from tfm.closures.strain_rate import strain_rate
 from tfm.coupled_forms import exchange_coefficient, momentum_fraction
-from tfm.params import WallJohnsonJackson
+from tfm.params import JohnsonJacksonWall
 from tfm.solids_continuity import upwind_flux_form
 from tfm.theta_bounds import theta_cap
 
@@ -100,7 +100,7 @@ class GranularEnergyStep:
                 + (dissipation_coefficient(a, c.rho_s, c.d, c.e, g0) * ufl.sqrt(th_n) + 3.0 * beta
                    + pressure_per_theta * ufl.max_value(div_u, 0.0)) * T * v * dx
                 - (viscous_production + pressure_per_theta * th_n * ufl.max_value(-div_u, 0.0)) * v * dx)
-        if isinstance(solids_wall, WallJohnsonJackson):
+        if isinstance(solids_wall, JohnsonJacksonWall):
             n = ufl.FacetNormal(Q.mesh)
             relative = u_s if wall_velocity is None else u_s - wall_velocity
             slip = relative - ufl.dot(relative, n) * n
@@ -130,8 +130,9 @@ class GranularEnergyStep:
     def _wall_flux(a, c, g0, th_n, wall, T, slip):
         """-q_w of tfm.closures.johnson_jackson_wall with its dissipation implicit, C sqrt(Theta^n) T,
         and its slip production c_w |slip|^2 explicit (the wall's term of the weak form, per area)."""
-        production = wall_shear_coefficient(a, c.rho_s, th_n, g0, c.alpha_max, wall.specularity) * ufl.inner(slip, slip)
-        per_theta_3_2 = -wall_energy_flux(a, c.rho_s, 1.0, g0, c.alpha_max, wall.specularity,
+        specularity = wall.specularity_at(ufl.sqrt(ufl.inner(slip, slip)), th_n)
+        production = wall_shear_coefficient(a, c.rho_s, th_n, g0, c.alpha_max, specularity) * ufl.inner(slip, slip)
+        per_theta_3_2 = -wall_energy_flux(a, c.rho_s, 1.0, g0, c.alpha_max, specularity,
                                           wall.restitution_wall, 0.0)
         return per_theta_3_2 * ufl.sqrt(th_n) * T - production
 

@@ -20,6 +20,7 @@ from meshes import parameter_fields
 from meshes.parameter_fields import UP_TO_ONE, ParameterError, declared
 from coupling.boundary.inlet_schedule import check_schedule, inlet_fraction
 from coupling.turbulence.params import GasKEpsilon  # noqa: F401  (the gas effect both models share)
+from tfm.closures.johnson_jackson_wall import li_benyahia_specularity
 
 
 ELEMENTS = {"P2-P1": 2, "P1-P1": 1}
@@ -240,6 +241,28 @@ class WallJohnsonJackson:
     def __post_init__(self):
         check_declared(self)
 
+    def specularity_at(self, slip_speed, theta):
+        """phi' at a wall where the solids slip at ``slip_speed`` with granular temperature ``theta``."""
+        return self.specularity
+
+
+@dataclass(frozen=True)
+class WallJohnsonJacksonLiBenyahia:
+    """Effect wall-johnson-jackson-li-benyahia: the Johnson-Jackson wall with the specularity of Li &
+    Benyahia (2012) from the particle-wall friction_wall mu_w (-) and restitution_wall e_w (-) and the
+    local slip ratio (tfm.closures.johnson_jackson_wall)."""
+    friction_wall: float = declared(0.2, unit="-", doc="particle-wall friction coefficient mu_w",
+                                    rule=("range", 0.0, 1.0, "(]"))
+    restitution_wall: float = declared(0.9, unit="-", doc="particle-wall restitution e_w", rule=UP_TO_ONE)
+    effect = "wall-johnson-jackson-li-benyahia"
+
+    def __post_init__(self):
+        check_declared(self)
+
+    def specularity_at(self, slip_speed, theta):
+        """phi'(|u_slip| / sqrt(3 Theta)) of Li & Benyahia (2012)."""
+        return li_benyahia_specularity(slip_speed, theta, self.friction_wall, self.restitution_wall)
+
 
 @dataclass(frozen=True)
 class WallNoSlip:
@@ -253,7 +276,9 @@ class WallFreeSlip:
     effect = "wall-solids-free-slip"
 
 
-SolidsWall = Union[WallJohnsonJackson, WallNoSlip, WallFreeSlip]
+JohnsonJacksonWall = (WallJohnsonJackson, WallJohnsonJacksonLiBenyahia)
+"""The solids walls with the Johnson-Jackson shear and energy flux (constant or Li-Benyahia specularity)."""
+SolidsWall = Union[WallJohnsonJackson, WallJohnsonJacksonLiBenyahia, WallNoSlip, WallFreeSlip]
 
 
 @dataclass(frozen=True)
@@ -331,8 +356,9 @@ class TFMParams:
                            ("inlet", Inlet), ("time", TimeStepping)):
             if not isinstance(getattr(self, name), kind):
                 _fail(self, name, f"must be a {kind.__name__}", getattr(self, name))
-        if not isinstance(self.solids_wall, (WallJohnsonJackson, WallNoSlip, WallFreeSlip)):
-            _fail(self, "solids_wall", "must be WallJohnsonJackson, WallNoSlip or WallFreeSlip", self.solids_wall)
+        if not isinstance(self.solids_wall, (*JohnsonJacksonWall, WallNoSlip, WallFreeSlip)):
+            _fail(self, "solids_wall", "must be WallJohnsonJackson, WallJohnsonJacksonLiBenyahia, WallNoSlip or "
+                  "WallFreeSlip", self.solids_wall)
         _non_negative(self, "gravity")
         _positive(self, "bed_height")
         _choice(self, "element", ELEMENTS)

@@ -36,7 +36,8 @@ plug phi (1 on the inlet dofs, 0 on the wall corners): the gas volume flux int_i
 then -u_in |inlet| (to the change of alpha_s within the step) however dense the solids resting on the
 inlet and however few cells span it; solids u_s = 0 and no solids inflow; OUTLET p = 0, natural (do-nothing) stress for both phases,
 solids leave by upwind outflow; WALL gas no-slip, solids no-slip (WallNoSlip) or u_s . n = 0 by a
-penalty with zero (WallFreeSlip) or Johnson-Jackson shear c_w u_slip (WallJohnsonJackson). The
+penalty with zero (WallFreeSlip) or Johnson-Jackson shear c_w u_slip (WallJohnsonJackson, WallJohnsonJacksonLiBenyahia: the latter's
+specularity from the old state's slip ratio). The
 solids transport never crosses walls (tfm.solids_continuity), whatever the wall velocity.
 A domain without OUTLET facets is closed: p is pinned to 0 at its highest vertex.
 
@@ -85,7 +86,7 @@ from tfm.granular_energy_step import GranularEnergyStep
 from coupling.turbulence.gas_model import GasTurbulence, wall_distance, wall_nodes
 from coupling.turbulence.wall_function import shear_coefficient
 from tfm.theta_bounds import theta_cap
-from tfm.params import ELEMENTS, GranularTemperaturePDE, TFMParams, WallJohnsonJackson, WallNoSlip
+from tfm.params import ELEMENTS, GranularTemperaturePDE, JohnsonJacksonWall, TFMParams, WallNoSlip
 
 BOUND_TOL = 1e-8
 """A step whose alpha_s falls below 0 by more than this is rejected (dt cut). It is what the Newton
@@ -469,10 +470,13 @@ class TFMSolver:
             return form
         relative = u_s if self.wall_velocity is None else u_s - self.wall_velocity
         form += WALL_PENALTY * c.rho_s * h / c.dt * ufl.dot(relative, n) * ufl.dot(v_s, n) * ds(tags.WALL)
-        if isinstance(wall, WallJohnsonJackson):
+        if isinstance(wall, JohnsonJacksonWall):
             a = momentum_fraction(alpha_sn)
             g0 = radial_distribution_lun(a, c.alpha_max)
-            c_w = wall_shear_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, wall.specularity)
+            relative_n = u_sn if self.wall_velocity is None else u_sn - self.wall_velocity
+            slip_n = relative_n - ufl.dot(relative_n, n) * n
+            specularity = wall.specularity_at(ufl.sqrt(ufl.dot(slip_n, slip_n)), self.theta)
+            c_w = wall_shear_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, specularity)
             tangential = relative - ufl.dot(relative, n) * n
             form += c_w * ufl.dot(tangential, v_s) * ds(tags.WALL)
         return form
@@ -508,11 +512,13 @@ class TFMSolver:
         _, _, _, alpha_sn = ufl.split(self.w_n)
         k_g = gas_sink_coefficient(1.0 - alpha_sn, c.mu_g, gap)
         wall = self.params.solids_wall
-        if not isinstance(wall, WallJohnsonJackson):
+        if not isinstance(wall, JohnsonJacksonWall):
             return k_g, None
         a = momentum_fraction(alpha_sn)
         g0 = radial_distribution_lun(a, c.alpha_max)
-        return k_g, solids_sink_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, wall.specularity, gap)
+        _, u_sn, _, _ = ufl.split(self.w_n)
+        specularity = wall.specularity_at(ufl.sqrt(ufl.dot(u_sn, u_sn)), self.theta)
+        return k_g, solids_sink_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, specularity, gap)
 
     def _make_snes(self, rtol, atol, max_it, line_search):
         """Newton (PETSc newtonls) with the given line search on the coupled residual, its Jacobian

@@ -462,6 +462,13 @@ def front_back_poiseuille(gap=0.01, viscosity=1e-3, velocity=0.2):
 # ----------------------------------------------------------------------------- sheared strip
 COUETTE_CELLS = (16, 32, 64)
 """Cells across the gap of the granular Couette case."""
+COUETTE_TOLERANCES = {"constant": {"tau": 1.5e-3, "richardson": 1e-4, "u": 2e-4, "theta": 3e-3, "alpha": 4e-4},
+                      "li-benyahia": {"tau": 5.5e-3, "richardson": 2.5e-4, "u": 7.5e-4, "theta": 5e-3, "alpha": 1e-3}}
+"""Tolerances of the granular Couette records by wall: the wall shear stress at N 64, the Richardson
+extrapolations, the largest errors of u/U, Theta/max Theta, alpha_s/mean at N 64. About 2-3 times
+those measured with each wall at the case's defaults (constant phi' 0.4: 5.3e-4, 1e-5, 6.6e-5, 1.0e-3,
+1.2e-4; Li & Benyahia with mu_w 0.2: 2.7e-3, 1.1e-4, 3.7e-4, 2.3e-3, 4.5e-4; the slip is then 76 % of
+U/2 against 20 %, and the first-order constant of the walls' terms grows with it)."""
 
 
 def _sheared_strip(wall, height, cells, wall_speed, alpha_s, granular_temperature=None, solids_advection="supg"):
@@ -520,30 +527,38 @@ def homogeneous_shear(alpha_s=0.3, shear_rate=100.0, height=0.01, cells=4):
 
 
 def granular_couette(height=0.01, wall_speed=1.0, alpha_s=0.3, specularity=0.4, restitution_wall=0.9,
-                     solids_advection="supg"):
+                     solids_advection="supg", friction_wall=0.0):
     """Granular Couette flow between Johnson-Jackson walls through the coupled solver
     (tfm.sheared_strip: a strip periodic in x, walls at -U/2 and +U/2, transported Theta, the scene's
     closures) against the fully developed 1D solution of tfm.granular_couette_ode (solve_bvp: mu_m u' =
     tau, p_s uniform, (k Theta')' + mu_s u'^2 - gamma = 0, mean alpha_s given; Johnson & Jackson 1987
     wall shear c_w u_slip and energy flux c_w u_slip^2 - D_w; Syamlal et al. 1993 viscosity and
-    conductivity, Lun et al. 1984 g0, pressure and dissipation; nothing from tfm/closures). On
+    conductivity, Lun et al. 1984 g0, pressure and dissipation; nothing from tfm/closures but the parts
+    of Li & Benyahia's specularity, tfm.granular_couette_ode). On
     N = 16, 32, 64 cells the scheme is first order (likely the walls' c_w, q_w taking the wall cell's
     alpha_s and Theta): the orders in h of the wall shear stress and of the largest Theta error, N 32 -> 64,
     within 0.2 of 1; the Richardson extrapolation from N 32 and 64 (2 f_64 - f_32) of the wall shear
-    and normal stresses (the normal one is p_s), the wall slip speed and the mean Theta within 1e-4;
+    and normal stresses (the normal one is p_s), the wall slip speed and the mean Theta within COUETTE_TOLERANCES
+    (1e-4 with a constant specularity);
     the wall shear stress and the largest errors of u/U, Theta/max Theta and alpha_s/mean at N 64
-    within 1.5e-3, 2e-4, 3e-3, 4e-4 (about 3 times those at the scene's values: the first-order
-    constant changes with the parameters, the orders and the extrapolation are what carry over).
+    within COUETTE_TOLERANCES (2-3 times those measured at the defaults: the first-order constant
+    changes with the parameters, the orders and the extrapolation are what carry over).
     With the scene's solids_advection 'upwind-viscosity' the isotropic 0.25 alpha_s rho_s |u_s| h
-    is added (inconsistent: first order, the records show by how much)."""
+    is added (inconsistent: first order, the records show by how much). With friction_wall mu_w > 0 the
+    walls are Li & Benyahia's (2012), their specularity from mu_w, restitution_wall and the slip ratio
+    (effect wall-johnson-jackson-li-benyahia; ``specularity`` is then not used), in the solver and in
+    the BVP alike."""
     from tfm.coupled_forms import SOLIDS_VISCOSITY_FLOOR
     from tfm.granular_couette_ode import PublishedClosures, couette
-    from tfm.params import TFMParams, WallJohnsonJackson
+    from tfm.params import TFMParams, WallJohnsonJackson, WallJohnsonJacksonLiBenyahia
     from tfm.sheared_strip import check_arguments
-    wall = WallJohnsonJackson(specularity=specularity, restitution_wall=restitution_wall)
+    if friction_wall:
+        wall = WallJohnsonJacksonLiBenyahia(friction_wall=friction_wall, restitution_wall=restitution_wall)
+    else:
+        wall = WallJohnsonJackson(specularity=specularity, restitution_wall=restitution_wall)
     check_arguments(TFMParams(solids_advection=solids_advection), height, COUETTE_CELLS[0], wall_speed, alpha_s)
     reference = couette(PublishedClosures(specularity=specularity, e_wall=restitution_wall,
-                                          viscosity_floor=SOLIDS_VISCOSITY_FLOOR),
+                                          viscosity_floor=SOLIDS_VISCOSITY_FLOOR, friction_wall=friction_wall or None),
                         height, alpha_s, -0.5 * wall_speed, 0.5 * wall_speed)
     y = np.polynomial.legendre.leggauss(64)
     mean_theta = 0.5 * float(np.dot(y[1], reference.theta(0.5 * height * (y[0] + 1.0))))
@@ -561,7 +576,8 @@ def granular_couette(height=0.01, wall_speed=1.0, alpha_s=0.3, specularity=0.4, 
                      "theta": np.abs(pr.theta - reference.theta(pr.y_cells)).max() / reference.theta(pr.y_cells).max(),
                      "alpha": np.abs(pr.alpha - reference.alpha(pr.y_cells)).max() / alpha_s}
     coarse, fine = COUETTE_CELLS[-2:]
-    note = (f"H {height:g} m, U {wall_speed:g} m/s, alpha_s {alpha_s:g}, phi' {specularity:g}, e_w "
+    walls = f"mu_w {friction_wall:g} (Li & Benyahia)" if friction_wall else f"phi' {specularity:g}"
+    note = (f"H {height:g} m, U {wall_speed:g} m/s, alpha_s {alpha_s:g}, {walls}, e_w "
             f"{restitution_wall:g}, solids {solids_advection}; N = {COUETTE_CELLS}: wall shear stress "
             + ", ".join(f"{got[n]['tau']:.6g}" for n in COUETTE_CELLS) + " Pa, largest Theta errors "
             + ", ".join(f"{errors[n]['theta']:.2e}" for n in COUETTE_CELLS) + "; expected: the BVP (solve_bvp)")
@@ -569,7 +585,8 @@ def granular_couette(height=0.01, wall_speed=1.0, alpha_s=0.3, specularity=0.4, 
     def order(values_coarse, values_fine):
         return math.log2(values_coarse / values_fine)
 
-    records = [record(f"wall shear stress, N {fine}", got[fine]["tau"], exact["tau"], "Pa", note, tolerance=1.5e-3),
+    tol = COUETTE_TOLERANCES["li-benyahia" if friction_wall else "constant"]
+    records = [record(f"wall shear stress, N {fine}", got[fine]["tau"], exact["tau"], "Pa", note, tolerance=tol["tau"]),
                record(f"order in h, wall shear stress, N {coarse}->{fine}",
                       order(abs(got[coarse]["tau"] - exact["tau"]), abs(got[fine]["tau"] - exact["tau"])), 1.0, "-",
                       note, tolerance=0.2),
@@ -578,10 +595,10 @@ def granular_couette(height=0.01, wall_speed=1.0, alpha_s=0.3, specularity=0.4, 
     for key, name, unit in (("tau", "wall shear stress", "Pa"), ("normal", "wall normal stress", "Pa"),
                             ("slip", "wall slip speed", "m/s"), ("theta", "mean Theta", "m2/s2")):
         records.append(record(f"{name}, Richardson N {coarse}/{fine}", 2.0 * got[fine][key] - got[coarse][key],
-                              exact[key], unit, note, tolerance=1e-4))
-    for key, what, tolerance in (("u", "|u - u_BVP|/U", 2e-4), ("theta", "|Theta - Theta_BVP|/max Theta", 3e-3),
-                                 ("alpha", "|alpha_s - alpha_BVP|/alpha_mean", 4e-4)):
-        records.append(record(f"largest {what}, N {fine}", errors[fine][key], 0.0, "-", note, tolerance=tolerance))
+                              exact[key], unit, note, tolerance=tol["richardson"]))
+    for key, what in (("u", "|u - u_BVP|/U"), ("theta", "|Theta - Theta_BVP|/max Theta"),
+                      ("alpha", "|alpha_s - alpha_BVP|/alpha_mean")):
+        records.append(record(f"largest {what}, N {fine}", errors[fine][key], 0.0, "-", note, tolerance=tol[key]))
     return records
 
 

@@ -13,6 +13,7 @@ Mapping (the scene's effects as studies.scene.tfm_params resolves them for the p
   frictional-viscosity-schaeffer +         frictionalStressModel JohnsonJacksonSchaeffer: Schaeffer's viscosity
     frictional-pressure(-ktgf)               with phi, Johnson-Jackson's p_fr with alphaMinFriction
   wall-johnson-jackson                     JohnsonJacksonParticleSlip / JohnsonJacksonParticleTheta walls
+  wall-johnson-jackson-li-benyahia         the same with its zero-slip specularity phi_0 (listed as a difference)
   wall-solids-no-slip / -free-slip         noSlip / slip for U.particles, zeroGradient Theta
   particles.packing_limit, restitution     alphaMax, e
 
@@ -24,6 +25,7 @@ compressible gas, and the rest found for the scene. Drag laws v1912 lacks are re
 from __future__ import annotations
 
 from studies.errors import SceneError
+from tfm.closures.johnson_jackson_wall import li_benyahia_k, li_benyahia_phi0
 
 DRAG = {"drag-gidaspow": "GidaspowErgunWenYu", "drag-ergun": "Ergun", "drag-wen-yu": "WenYu"}
 VISCOSITY = {"viscosity-syamlal-obrien": "Syamlal", "viscosity-gidaspow": "Gidaspow"}
@@ -88,12 +90,21 @@ def kinetic_theory(params) -> dict:
 def solids_wall(params) -> dict:
     """Wall entries of U.particles and Theta.particles: {'U': dict, 'Theta': dict}."""
     w = params.solids_wall
-    if w.effect == "wall-johnson-jackson":
-        return {"U": {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": w.specularity},
+    if w.effect in ("wall-johnson-jackson", "wall-johnson-jackson-li-benyahia"):
+        phi = specularity(w)
+        return {"U": {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": phi},
                 "Theta": {"type": "JohnsonJacksonParticleTheta", "restitutionCoefficient": w.restitution_wall,
-                          "specularityCoefficient": w.specularity}}
+                          "specularityCoefficient": phi}}
     return {"U": {"type": "noSlip" if w.effect == "wall-solids-no-slip" else "slip"},
             "Theta": {"type": "zeroGradient"}}
+
+
+def specularity(wall) -> float:
+    """The constant specularity of the OpenFOAM walls: the scene's, or for a Li-Benyahia wall its
+    phi_0 (the value as the slip ratio goes to 0; v1912 has no slip-dependent specularity)."""
+    if wall.effect == "wall-johnson-jackson":
+        return wall.specularity
+    return li_benyahia_phi0(li_benyahia_k(wall.friction_wall, wall.restitution_wall))
 
 
 def differences(scene, params) -> list[str]:
@@ -103,6 +114,9 @@ def differences(scene, params) -> list[str]:
     if params.front_back_gap is not None:
         out.append(f"front/back walls: the scene's TFM carries the friction of walls {params.front_back_gap * 1e3:g} mm "
                    "apart; the OpenFOAM case is one cell deep with empty front/back patches and has none")
+    if params.solids_wall.effect == "wall-johnson-jackson-li-benyahia":
+        out.append(f"solids walls: the scene's specularity falls with the slip ratio (Li & Benyahia 2012); "
+                   f"OpenFOAM v1912's is constant, here its value at zero slip, {specularity(params.solids_wall):.4g}")
     fp = c.frictional_pressure
     if fp is not None and fp.effect == "frictional-pressure-ktgf":
         out.append("frictional pressure: the scene's is kinetic-theory based (Fluent's based-ktgf); OpenFOAM v1912 "

@@ -212,6 +212,13 @@ def _tfm():
                "standard k-epsilon gas of both models with the particle interaction sinks -2 beta k and "
                "-2 C_3eps beta eps (Elghobashi & Abou-Arab 1983); no wall functions yet (docs/turbulence.md)",
                declared_params(cp.GasKEpsilon)),
+        Effect("wall-johnson-jackson-li-benyahia", "solids-wall", TFM,
+               "the Johnson-Jackson wall with phi' = phi_0 - 7 sqrt(6 pi) phi_0^2 r/(8 k) for r <= 4 k/(7 sqrt(6 pi) "
+               "phi_0), 2 k/(7 sqrt(6 pi) r) above; r = |u_s,w|/sqrt(3 Theta), k = 7/2 mu_w (1 + e_w), phi_0(k) "
+               "fitted",
+               "Li & Benyahia, AIChE J. 58 (2012) 2058",
+               "partial slip with the specularity of a flat frictional wall, falling as the slip ratio grows "
+               "(Coulomb friction once every collision slides)", declared_params(tp.WallJohnsonJacksonLiBenyahia)),
         Effect("wall-solids-no-slip", "solids-wall", TFM, "u_s = 0 at walls", "standard", "solids stick"),
         Effect("wall-solids-free-slip", "solids-wall", TFM, "u_s.n = 0, tangential stress 0 at walls",
                "standard", "solids slide freely"),

@@ -15,8 +15,8 @@ with the parameters the scene gave (defaults of studies/scene/effect_catalog.py 
                            -srivastava-sundaresan              FrictionalViscositySrivastavaSundaresan (or None)
   frictional-pressure      frictional-pressure-ktgf,           FrictionalPressureKTGF,
                            frictional-pressure                 FrictionalPressureJohnsonJackson (or None)
-  solids-wall              wall-johnson-jackson, -no-slip,     WallJohnsonJackson, WallNoSlip, WallFreeSlip
-                           -free-slip
+  solids-wall              wall-johnson-jackson(-li-benyahia), WallJohnsonJackson(LiBenyahia), WallNoSlip,
+                           wall-solids-no-slip, -free-slip     WallFreeSlip
   gas-turbulence           turbulence-k-epsilon (or none)      GasKEpsilon (coupling.turbulence.gas_model; or None)
 
 and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
@@ -167,6 +167,8 @@ def solids_wall(scene) -> tp.SolidsWall:
     wall = _in_group(for_model(scene.effects, "tfm"), "solids-wall")
     if wall.name == "wall-johnson-jackson":
         return _built(lambda: tp.WallJohnsonJackson(**wall.values))
+    if wall.name == "wall-johnson-jackson-li-benyahia":
+        return _built(lambda: tp.WallJohnsonJacksonLiBenyahia(**wall.values))
     return {"wall-solids-no-slip": tp.WallNoSlip, "wall-solids-free-slip": tp.WallFreeSlip}[wall.name]()
 
 

@@ -22,6 +22,7 @@ from benchmarks.openfoam import cartesian, case, closures, foam_text, polymesh  
 from benchmarks.openfoam import results as of_results  # noqa: E402
 from benchmarks.openfoam.section import Section  # noqa: E402
 from studies.errors import SceneError  # noqa: E402
+from tfm.closures.johnson_jackson_wall import li_benyahia_phi0  # noqa: E402
 from studies.scene.scene import load_scene  # noqa: E402
 
 HAVE_OPENFOAM = shutil.which("twoPhaseEulerFoam") is not None and shutil.which("checkMesh") is not None
@@ -141,6 +142,17 @@ def test_closures_of_zhao2008_slot_map_to_v1912_models():
     wall = closures.solids_wall(params)
     assert wall["U"] == {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": 0.4}
     assert wall["Theta"]["restitutionCoefficient"] == 0.9
+
+
+def test_a_li_benyahia_wall_becomes_its_zero_slip_specularity():
+    """v1912's specularity is constant: a Li & Benyahia wall (mu_w 0.2, e_w 0.9) is given its phi_0 (the
+    fit itself is checked in tests/tfm against the paper's formula), and the departure is listed."""
+    sc = scene("effects.wall-johnson-jackson=off", "effects.wall-johnson-jackson-li-benyahia=on")
+    params = closures.params_of(sc)
+    phi0 = li_benyahia_phi0(3.5 * 0.2 * (1.0 + 0.9))
+    assert closures.solids_wall(params)["U"] == {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": phi0}
+    assert 0.08 < phi0 < 0.09
+    assert "Li & Benyahia" in " ".join(closures.differences(sc, params))
 
 
 def test_closure_departures_name_front_back_walls_and_the_ktgf_pressure():

@@ -18,6 +18,9 @@ with these constants.
   c_w = pi sqrt(3) phi' alpha_s rho_s g0 sqrt(Theta)/(6 alpha_max)         Johnson & Jackson 1987
   D_w = sqrt(3) pi (1 - e_w^2) alpha_s rho_s g0 Theta^(3/2)/(4 alpha_max)  (wall collisions; the
         wall energy flux is c_w |u_slip|^2 - D_w)                          Johnson & Jackson 1987
+  phi'(r) = phi_0 - 7 sqrt(6 pi) phi_0^2 r/(8 k) if r <= 4 k/(7 sqrt(6 pi) phi_0), else
+        2 k/(7 sqrt(6 pi) r); r = |u_slip|/sqrt(3 Theta), k = 7/2 mu_w (1 + e_w),
+        phi_0 = 2 k/(7 pi) (k <= 0.2) or their sixth-degree fit in k        Li & Benyahia 2012
 """
 import math
 
@@ -26,6 +29,7 @@ import numpy as np
 RHO_S, D_P, E_SS, ALPHA_MAX = 2380.0, 2.03e-3, 0.9, 0.65          # seed 001 Table 2
 RHO_G, MU_G = 1.225, 1.7894e-5                                     # air
 SPECULARITY, E_WALL = 0.4, 0.9                                     # seed 001 section 3.5; e_w default
+FRICTION_WALL = 0.2                                                # mu_w of a Li & Benyahia wall
 ALPHA_FR, PHI_DEG, FR, N_FR, P_FR = 0.5, 28.5, 0.05, 2.0, 5.0      # seed 001 Table 2; Johnson & Jackson 1987
 DEPTH = 0.015                                                      # slot depth, seed 001 section 3.1
 
@@ -71,9 +75,28 @@ def beta_gidaspow(a, slip, rho_g=RHO_G, mu_g=MU_G):
     return phi * wen_yu + (1.0 - phi) * ergun
 
 
-def wall_shear_jj(a, theta):
+def wall_shear_jj(a, theta, slip=None):
     return math.pi * math.sqrt(3.0) * SPECULARITY * a * RHO_S * g0_lun(a) * np.sqrt(theta) / (6.0 * ALPHA_MAX)
 
 
 def wall_dissipation_jj(a, theta):
     return math.sqrt(3.0) * math.pi * (1.0 - E_WALL ** 2) * a * RHO_S * g0_lun(a) * theta ** 1.5 / (4.0 * ALPHA_MAX)
+
+
+def specularity_li_benyahia(slip, theta, mu_w=FRICTION_WALL, e_w=E_WALL):
+    k = 3.5 * mu_w * (1.0 + e_w)
+    if k <= 0.2:
+        phi0 = 2.0 * k / (7.0 * math.pi)
+    else:
+        phi0 = (-0.0012596340709032689 + 0.10645510095633175 * k - 0.04281476447854031 * k ** 2
+                + 0.009759402181229842 * k ** 3 - 0.0012508257938705263 * k ** 4
+                + 0.00008369829630479206 * k ** 5 - 0.000002269550565981776 * k ** 6)
+    r = np.abs(slip) / np.sqrt(3.0 * theta)
+    r_max = 4.0 * k / (7.0 * math.sqrt(6.0 * math.pi) * phi0)
+    sliding = 2.0 * k / (7.0 * math.sqrt(6.0 * math.pi) * np.maximum(r, 1e-300))
+    return np.where(r <= r_max, phi0 - 7.0 * math.sqrt(6.0 * math.pi) * phi0 ** 2 / (8.0 * k) * r, sliding)
+
+
+def wall_shear_li_benyahia(a, theta, slip, mu_w=FRICTION_WALL, e_w=E_WALL):
+    return (math.pi * math.sqrt(3.0) * specularity_li_benyahia(slip, theta, mu_w, e_w) * a * RHO_S * g0_lun(a)
+            * np.sqrt(theta) / (6.0 * ALPHA_MAX))

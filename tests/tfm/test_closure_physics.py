@@ -52,18 +52,21 @@ from meshes import tags
 from published_closures import (ALPHA_FR, ALPHA_MAX, D_P, DEPTH, E_SS, E_WALL, FR, MU_G, N_FR, P_FR, PHI_DEG,
                                  RHO_G, RHO_S, SPECULARITY, beta_gidaspow, conductivity_syamlal, dissipation_lun,
                                  g0_lun, lambda_lun, mu_syamlal_obrien, pressure_lun, wall_dissipation_jj,
-                                 wall_shear_jj)
+                                 wall_shear_jj, wall_shear_li_benyahia, FRICTION_WALL)
 from rectangles import rectangle_bundle
 from studies.scene.scene import load_scene
 from studies.scene.tfm_params import tfm_params
 from tfm.closures.frictional_stress import STRAIN_RATE_FLOOR
 from tfm.coupled_forms import SLIP_FLOOR, SOLIDS_VISCOSITY_FLOOR, solids_pressure, solids_viscous_stress
 from tfm.params import (FrictionalPressureJohnsonJackson, Gas, GranularTemperatureAlgebraic, GranularTemperaturePDE,
-                        Particles, TFMParams, WallJohnsonJackson, WallNoSlip)
+                        Particles, TFMParams, WallJohnsonJackson, WallJohnsonJacksonLiBenyahia,
+                        WallNoSlip)
 from tfm.solver import GAS_VELOCITY, SOLIDS_FRACTION, SOLIDS_VELOCITY, THETA_FLOOR, TFMSolver
 
 SCENE = tfm_params(load_scene("zhao2008-slot"))
 """The shipped scene's TFM parameters: its closures, particles, gas and solids wall are used below."""
+SCENE_JJ = WallJohnsonJackson(specularity=SPECULARITY, restitution_wall=E_WALL)
+"""The Johnson-Jackson wall with seed 001's constant specularity."""
 
 SIDE = 99
 """Facet tag of the strip's sides: none of meshes.tags, so the solver puts no condition there."""
@@ -179,15 +182,36 @@ def shear_strip():
 
 
 @pytest.fixture(scope="module")
-def jj_strip():
+def front_back_strip():
     bundle = strip()
-    return bundle, make_solver(bundle, SCENE.solids_wall)
+    return bundle, make_solver(bundle, SCENE_JJ, front_back_gap=SCENE.front_back_gap)
+
+
+LI_BENYAHIA = WallJohnsonJacksonLiBenyahia(friction_wall=FRICTION_WALL, restitution_wall=E_WALL)
+WALL_SHEARS = {"constant": lambda a, theta, slip: wall_shear_jj(a, theta),
+               "li-benyahia": wall_shear_li_benyahia}
+"""c_w(alpha_s, Theta, slip) of the published walls: Johnson & Jackson's (1987) with the scene's constant
+specularity, and with Li & Benyahia's (2012) for mu_w = FRICTION_WALL."""
+WALL_STATES = [("constant", 0.3, 0.01), ("constant", 0.55, 1e-3),
+               ("li-benyahia", 0.3, 0.01), ("li-benyahia", 0.3, 0.1), ("li-benyahia", 0.55, 1e-3)]
+"""Walls and states (alpha_s, Theta) of the wall-term tests; at a slip of 0.5 m/s Li & Benyahia's slip
+ratio r = 0.5/sqrt(3 Theta) is 2.9 and 9.1 on its sliding branch (r > r* = 2.08 for mu_w = 0.2) and 0.91
+on its linear one."""
 
 
 @pytest.fixture(scope="module")
-def front_back_strip():
-    bundle = strip()
-    return bundle, make_solver(bundle, SCENE.solids_wall, front_back_gap=SCENE.front_back_gap)
+def walled_strips():
+    """Strips (lazily built) with each wall of WALL_SHEARS, without or with the front and back walls."""
+    built = {}
+
+    def get(wall, front_back):
+        if (wall, front_back) not in built:
+            bundle = strip()
+            built[wall, front_back] = bundle, make_solver(
+                bundle, SCENE_JJ if wall == "constant" else LI_BENYAHIA,
+                front_back_gap=SCENE.front_back_gap if front_back else None)
+        return built[wall, front_back]
+    return get
 
 
 def linear_flow(height, shear, compression=0.0, gas_slip=0.0):
@@ -237,7 +261,7 @@ def test_the_closures_here_are_those_of_the_shipped_scene():
     assert fp.friction_packing_limit == ALPHA_FR
     if fp.effect == "frictional-pressure":
         assert (fp.Fr, fp.n, fp.p) == (FR, N_FR, P_FR)
-    assert SCENE.solids_wall == WallJohnsonJackson(specularity=SPECULARITY, restitution_wall=E_WALL)
+    assert SCENE.solids_wall == SCENE_JJ
     assert SCENE.particles == Particles(d=D_P, rho_s=RHO_S, e_ss=E_SS, alpha_max=ALPHA_MAX)
     assert SCENE.gas == Gas(rho_g=RHO_G, mu_g=MU_G)
     assert SCENE.front_back_gap == DEPTH
@@ -298,18 +322,20 @@ def _sheared_strip(strip, shear=20.0, a=0.3):
     return bundle.height, shear, a, steady_theta(solver), energy_balance(a, shear)
 
 
-def test_johnson_jackson_walls_heat_and_cool_the_strip(jj_strip):
+@pytest.mark.parametrize("wall", ["constant", "li-benyahia"])
+def test_johnson_jackson_walls_heat_and_cool_the_strip(walled_strips, wall):
     """Simple shear 20 1/s at alpha_s 0.3 between Johnson-Jackson walls: the solids slip past each wall at
     gamma_dot H/2, which produces c_w |u_slip|^2 per wall area, while wall collisions dissipate
     sqrt(3) pi (1 - e_w^2) alpha_s rho_s g0 Theta^(3/2)/(4 alpha_max) (Johnson & Jackson 1987).
     Each cell of the strip (area h H/2) has one wall facet (length h), so the steady uniform Theta is
     the root of the bulk balance + (2/H) q_w = 0, which is also the steady energy balance of the
-    whole strip (conduction only moves energy inside it)."""
-    height, shear, a, theta, bulk = _sheared_strip(jj_strip)
-    slip_sq = (shear * height / 2) ** 2
+    whole strip (conduction only moves energy inside it). With Li & Benyahia's (2012) wall c_w takes
+    the specularity at that slip and Theta."""
+    height, shear, a, theta, bulk = _sheared_strip(walled_strips(wall, False))
+    slip = shear * height / 2
 
     def balance(t):
-        return bulk(t) + 2.0 / height * (wall_shear_jj(a, t) * slip_sq - wall_dissipation_jj(a, t))
+        return bulk(t) + 2.0 / height * (WALL_SHEARS[wall](a, t, slip) * slip ** 2 - wall_dissipation_jj(a, t))
 
     expected, no_walls = positive_root(balance), positive_root(bulk)
     print(f"\nTheta {theta.mean():.10e}, root {expected:.10e} (without the walls {no_walls:.4e})")
@@ -471,12 +497,13 @@ def test_solids_pressure_of_the_momentum_balance(shear_strip, alpha_s, frictiona
     assert got == pytest.approx(expected, rel=1e-10)
 
 
-@pytest.mark.parametrize("alpha_s, theta", [(0.3, 0.01), (0.55, 1e-3)])
-def test_johnson_jackson_wall_shear_of_the_momentum_balance(jj_strip, alpha_s, theta):
+@pytest.mark.parametrize("wall, alpha_s, theta", WALL_STATES)
+def test_johnson_jackson_wall_shear_of_the_momentum_balance(walled_strips, wall, alpha_s, theta):
     """The solver's wall term (TFMSolver._wall_terms) for solids sliding at u_s = (0.5, 0) m/s along the
     strip's two walls (u_s . n = 0 there, so the normal penalty is zero), tested with v_s = (1, 0):
-    the tangential force c_w u_slip over the two walls, c_w of Johnson & Jackson (1987)."""
-    bundle, solver = jj_strip
+    the tangential force c_w u_slip over the two walls, c_w of Johnson & Jackson (1987) with a constant
+    specularity or Li & Benyahia's (2012)."""
+    bundle, solver = walled_strips(wall, False)
     speed = 0.5
     set_state(solver, alpha_s, lambda x: (speed + 0.0 * x[0], 0.0 * x[0]))
     _uniform_theta(solver, theta)
@@ -487,21 +514,21 @@ def test_johnson_jackson_wall_shear_of_the_momentum_balance(jj_strip, alpha_s, t
     e_x.interpolate(lambda x: np.vstack([1.0 + 0.0 * x[0], 0.0 * x[0]]))
     direction.x.array[dofs] = e_x.x.array
     got = vector.dot(direction.vector)
-    expected = wall_shear_jj(alpha_s, theta) * speed * 2.0 * bundle.width
-    print(f"\nalpha_s {alpha_s}: wall force {got:.10e} N/m, expected {expected:.10e}")
+    expected = WALL_SHEARS[wall](alpha_s, theta, speed) * speed * 2.0 * bundle.width
+    print(f"\n{wall}, alpha_s {alpha_s}: wall force {got:.10e} N/m, expected {expected:.10e}")
     assert got == pytest.approx(expected, rel=1e-10)
 
 
-@pytest.mark.parametrize("alpha_s, theta", [(0.3, 0.01), (0.55, 1e-3)])
-def test_front_and_back_walls_of_the_momentum_balance(front_back_strip, alpha_s, theta):
+@pytest.mark.parametrize("wall, alpha_s, theta", WALL_STATES)
+def test_front_and_back_walls_of_the_momentum_balance(walled_strips, wall, alpha_s, theta):
     """The solids sink of the front and back walls the solver's residual takes
     (TFMSolver._front_back_coefficients, f_s = -k_s u_s): k_s = 2 c_w/D, the Johnson-Jackson (1987)
-    shear of both walls over the scene's depth D = 15 mm."""
-    bundle, solver = front_back_strip
+    shear of both walls over the scene's depth D = 15 mm, the solids slipping at |u_s| past them."""
+    bundle, solver = walled_strips(wall, True)
     set_state(solver, alpha_s, lambda x: (0.5 + 0.0 * x[0], 0.0 * x[0]))
     _uniform_theta(solver, theta)
     k_s = solver._front_back_coefficients()[1]
     got = integral(k_s, bundle.mesh) / (bundle.width * bundle.height)
-    expected = 2.0 * wall_shear_jj(alpha_s, theta) / DEPTH
-    print(f"\nalpha_s {alpha_s}: k_s {got:.10e} kg/m3/s, expected {expected:.10e}")
+    expected = 2.0 * WALL_SHEARS[wall](alpha_s, theta, 0.5) / DEPTH
+    print(f"\n{wall}, alpha_s {alpha_s}: k_s {got:.10e} kg/m3/s, expected {expected:.10e}")
     assert got == pytest.approx(expected, rel=1e-10)

@@ -33,17 +33,20 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from published_closures import (conductivity_syamlal, dissipation_lun, mu_syamlal_obrien, pressure_lun,
-                                wall_dissipation_jj, wall_shear_jj)
+from published_closures import (E_WALL, FRICTION_WALL, SPECULARITY, conductivity_syamlal, dissipation_lun,
+                                mu_syamlal_obrien, pressure_lun, specularity_li_benyahia, wall_dissipation_jj,
+                                wall_shear_jj, wall_shear_li_benyahia)
 from studies.scene.scene import load_scene
 from studies.scene.tfm_params import tfm_params
 from tfm.coupled_forms import SOLIDS_VISCOSITY_FLOOR
 from tfm.granular_couette_ode import PublishedClosures, couette
-from tfm.params import WallJohnsonJackson
+from tfm.params import WallJohnsonJackson, WallJohnsonJacksonLiBenyahia
 from tfm.sheared_strip import ShearedStrip
 from tfm.verification import granular_couette
 
-SCENE = tfm_params(load_scene("zhao2008-slot"))
+SCENE = dataclasses.replace(tfm_params(load_scene("zhao2008-slot")),
+                            solids_wall=WallJohnsonJackson(specularity=SPECULARITY, restitution_wall=E_WALL))
+"""The shipped scene's closures with seed 001's constant specularity at the walls."""
 HEIGHT, SPEED, ALPHA = 0.01, 1.0, 0.3
 CELLS = (16, 32, 64)
 
@@ -184,3 +187,69 @@ def test_bad_input_is_one_line_and_exit_2(capsys, setting):
     assert main(["verify", "tfm.granular_couette", "--set", setting]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and setting in err[0] and setting.split("=")[0] in err[0].split(":", 3)[-1], err
+
+
+# ----------------------------------------------------------------------------- Li & Benyahia's walls
+def test_the_verify_case_reference_has_li_benyahia_specularity():
+    """PublishedClosures(friction_wall=mu_w).wall_shear, the BVP's wall with Li & Benyahia's (2012)
+    specularity, against the paper's formulas written out in published_closures.py, on both of its
+    branches (slip ratio r from 0.03 to 30) and for a small friction (k = 7/2 mu_w (1 + e_w) <= 0.2, the
+    analytic phi_0 = 2 k/(7 pi))."""
+    a = np.full(6, 0.3)
+    theta = np.array([1e-4, 1e-3, 1e-2, 0.1, 1e-2, 1e-3])
+    slip = np.array([0.3, 0.1, 0.05, 0.01, 0.5, 1.0])
+    for mu_w in (FRICTION_WALL, 0.02, 0.5):
+        published = PublishedClosures(friction_wall=mu_w, e_wall=E_WALL)
+        np.testing.assert_allclose(published.wall_shear(a, theta, slip),
+                                   wall_shear_li_benyahia(a, theta, slip, mu_w=mu_w), rtol=1e-13)
+    r = slip / np.sqrt(3.0 * theta)
+    assert r.min() < 0.1 and r.max() > 10
+
+
+def test_li_benyahia_specularity_is_continuous_and_coulomb_when_sliding():
+    """Li & Benyahia's phi'(r) (published_closures.py) joins its branches with the same value and slope,
+    and on the sliding branch the wall shear c_w |u_slip| no longer depends on the slip and grows as
+    mu_w: Coulomb friction."""
+    theta, a = 1e-2, 0.3
+    k = 3.5 * FRICTION_WALL * (1.0 + E_WALL)
+    r_star = 4.0 * k / (7.0 * math.sqrt(6.0 * math.pi) * specularity_li_benyahia(0.0, theta))
+    slip_star = r_star * math.sqrt(3.0 * theta)
+    left, right = specularity_li_benyahia(slip_star * (1 - 1e-7), theta), specularity_li_benyahia(slip_star * (1 + 1e-7), theta)
+    assert right == pytest.approx(left, rel=1e-6)
+    h = 1e-4 * slip_star
+    slopes = [(specularity_li_benyahia(s + h, theta) - specularity_li_benyahia(s - h, theta)) / (2 * h)
+              for s in (slip_star * 0.99, slip_star * 1.01)]
+    assert slopes[1] == pytest.approx(slopes[0], rel=0.05)
+    stresses = [wall_shear_li_benyahia(a, theta, s) * s for s in (2 * slip_star, 5 * slip_star)]
+    assert stresses[1] == pytest.approx(stresses[0], rel=1e-12)
+    doubled = wall_shear_li_benyahia(a, theta, 5 * slip_star * 2, mu_w=2 * FRICTION_WALL) * 5 * slip_star * 2
+    assert doubled == pytest.approx(2 * stresses[0], rel=1e-12)
+
+
+@pytest.fixture(scope="module")
+def li_benyahia_reference():
+    closures = SimpleNamespace(**{**vars(CLOSURES), "wall_shear": wall_shear_li_benyahia})
+    return couette(closures, HEIGHT, ALPHA, -SPEED / 2, SPEED / 2)
+
+
+def test_li_benyahia_verify_case_is_within_its_tolerances(li_benyahia_reference):
+    """spoutbed verify tfm.granular_couette --set friction_wall=0.2: the solver with Li & Benyahia's walls
+    against the BVP with them (orders in h, Richardson extrapolation, errors at N 64; measured 2.7e-3 for
+    the wall shear stress at N 64, 1.1e-4 for the worst Richardson); the BVP's slip ratio at the walls
+    lies on the sliding branch, r > r* = 2.08."""
+    records = granular_couette(friction_wall=FRICTION_WALL)
+    assert all(r["rel_error"] <= r["tolerance"] for r in records), records
+    ref = li_benyahia_reference
+    tau = [r for r in records if r["name"] == "wall shear stress, N 64"][0]
+    assert tau["expected"] == pytest.approx(ref.tau, rel=1e-6)
+    r = (SPEED / 2 - ref.u(HEIGHT)) / math.sqrt(3.0 * ref.theta(HEIGHT))
+    assert r > 2.08
+
+
+def test_a_halved_wall_friction_is_seen(li_benyahia_reference):
+    """The solver given mu_w = 0.1 against the BVP with the 0.2 of published_closures: the wall shear
+    stress at N 32 is off by far more than its discretisation error there (measured 5.4e-3)."""
+    wall = WallJohnsonJacksonLiBenyahia(friction_wall=FRICTION_WALL / 2, restitution_wall=E_WALL)
+    error = steady_strip(32, solids_wall=wall).wall_shear_stress() / li_benyahia_reference.tau - 1.0
+    print(f"\nmu_w halved: wall shear stress {error:+.3e}")
+    assert abs(error) > 10 * 5.4e-3
