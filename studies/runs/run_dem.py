@@ -260,6 +260,8 @@ class CfdDemRun:
             raise StepFailed(str(exc), state_kept=False) from None
         except CflBoundExceeded as exc:
             raise StepFailed(cfl_refusal(exc), state_kept=True) from None
+        except FloatingPointError as exc:   # the gas's solvers (coupling.gas_vans): the gas state is spoiled
+            raise StepFailed(f"gas step at t = {self.t:.6g} s: {exc}", state_kept=False) from None
         self.steps += 1
         self.substeps_range = (min(self.substeps_range[0], self.loop.last_substeps),
                                max(self.substeps_range[1], self.loop.last_substeps))

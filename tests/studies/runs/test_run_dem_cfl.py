@@ -67,3 +67,25 @@ def test_a_bound_one_dem_step_cannot_keep_stops_the_run(settled, tmp_path):
     assert (out / "checkpoint.npz").exists() and not (out / "result.nc").exists()
     assert _run(out, settled, "--set", "numerics.cfl=1", "--set", "numerics.end_time=0.002", "--resume") == 0
     assert json.loads((out / "run.json").read_text())["max_gas_cfl"] <= 1.0
+
+
+def test_a_failing_gas_solve_stops_the_run_in_one_line(settled, tmp_path, monkeypatch):
+    """A gas solver that gives up (coupling.gas_vans raises FloatingPointError: a Krylov solve at a
+    non-finite residual, a non-finite velocity) ends the run with one line, exit 1, no result and no
+    traceback; the state is spoiled, so only a checkpoint already on disk is kept."""
+    from coupling.gas_vans import VansGas
+    step, calls = VansGas.step, {"n": 0}
+
+    def failing(self, *args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] > 3:
+            raise FloatingPointError("gas: linear solver GMRES (coupling.krylov) stopped at relative residual nan")
+        return step(self, *args, **kwargs)
+    monkeypatch.setattr(VansGas, "step", failing)
+    out = tmp_path / "nan"
+    with pytest.raises(SystemExit) as stop:
+        _run(out, settled, "--set", "numerics.end_time=0.002")
+    line = str(stop.value.code)
+    assert "\n" not in line and line.startswith("spoutbed: run failed: gas step at t = "), line
+    assert "relative residual nan" in line and "no result was written" in line
+    assert not (out / "result.nc").exists()
