@@ -36,7 +36,7 @@ from dolfinx.fem.petsc import assemble_vector
 from petsc4py import PETSc
 
 from coupling.turbulence.inlet import inlet_epsilon, inlet_k
-from coupling.turbulence.k_epsilon import STANDARD, strain_rate
+from coupling.turbulence.k_epsilon import STANDARD, bounded_eddy_viscosity, strain_rate
 from coupling.turbulence.k_epsilon_step import KEpsilonStep
 from coupling.turbulence.params import GasKEpsilon  # noqa: F401  (the effect's parameters, declared there)
 from coupling.turbulence.wall_function import log_law_friction_velocity, wall_epsilon, wall_k
@@ -86,10 +86,7 @@ def wall_nodes(space, facet_tags, wall_tag):
 def realizable_eddy_viscosity(rho, k, eps, grad_u, c=STANDARD):
     """mu_t = rho C_mu k T, T = min(k/eps, REALIZABILITY/(sqrt(6) C_mu |S|)), |S| = (S:S)^(1/2)
     (Durbin 1996)."""
-    strain = strain_rate(grad_u)
-    magnitude = ufl.sqrt(ufl.inner(strain, strain) + 1e-12)
-    bound = REALIZABILITY / (np.sqrt(6.0) * c.c_mu * magnitude)
-    return rho * c.c_mu * k * ufl.min_value(k / eps, bound)
+    return bounded_eddy_viscosity(rho, k, eps, strain_rate(grad_u), REALIZABILITY, c)
 
 
 class GasTurbulence:
@@ -123,7 +120,7 @@ class GasTurbulence:
             bcs[0].insert(0, fem.dirichletbc(self._k_wall, wall_dofs))
             bcs[1].insert(0, fem.dirichletbc(self._eps_wall, wall_dofs))
         self.k_eps = KEpsilonStep(space, u_g, alpha_g, rho_g, mu_g, dt=1.0, k_bcs=bcs[0], eps_bcs=bcs[1],
-                                  interaction=beta, production_limit=PRODUCTION_LIMIT)
+                                  interaction=beta, production_limit=PRODUCTION_LIMIT, realizability=REALIZABILITY)
         self.eddy_viscosity = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="gas_eddy_viscosity")
         self._mu_t = fem.Expression(realizable_eddy_viscosity(rho_g, self.k_eps.k, self.k_eps.eps, ufl.grad(u_g)),
                                     self.eddy_viscosity.function_space.element.interpolation_points())

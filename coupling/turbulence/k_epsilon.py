@@ -55,6 +55,15 @@ def eddy_viscosity(rho, k, eps, coefficients: KEpsilonCoefficients = STANDARD):
     return rho * coefficients.c_mu * k ** 2 / eps
 
 
+def bounded_eddy_viscosity(rho, k, eps, strain, realizability, coefficients: KEpsilonCoefficients = STANDARD):
+    """mu_t = rho C_mu k T, T = min(k/eps, realizability/(sqrt(6) C_mu |S|)), |S| = (S:S)^(1/2), of a
+    UFL strain rate S (Durbin 1996: with realizability 0.6 the normal Reynolds stresses stay >= 0)."""
+    import ufl
+    magnitude = ufl.sqrt(ufl.inner(strain, strain) + 1e-12)
+    bound = realizability / (math.sqrt(6.0) * coefficients.c_mu * magnitude)
+    return rho * coefficients.c_mu * k * ufl.min_value(k / eps, bound)
+
+
 def strain_rate(grad_u):
     """S = (grad u + grad u^T)/2 (1/s) of a velocity gradient: a UFL tensor, or a numpy array whose
     last two axes are the tensor's."""

@@ -44,6 +44,13 @@ k-epsilon of Fluent's theory guide) for particles too heavy to follow the gas's 
 production limiter, which keeps k from running away where the strain is extreme (an impinging jet,
 a stagnation point), a known defect of the standard model there.
 
+``realizability`` (None, or Durbin's 0.6): mu_t* of the diffusivities and of P_k* with the time scale
+bounded above, T = min(k*/eps*, realizability/(sqrt(6) C_mu |S|)) (Durbin 1996), the eddy viscosity the
+gas's stress takes (coupling.turbulence.gas_model). Without it, where eps* has been clipped to
+``eps_min`` beside a k of order 1 (a Galerkin undershoot on a jet's axis) mu_t* = rho C_mu k^2/eps* is
+of order 1e15 Pa s and the k solve returns inf (measured: CFD-DEM zhao2008-slot, d_m/d_p = 4, wall
+functions, t = 0.028 s).
+
 Both models' gases use it through coupling.turbulence.gas_model (docs/turbulence.md).
 """
 from __future__ import annotations
@@ -56,7 +63,7 @@ from dolfinx.fem.petsc import LinearProblem
 from coupling.fem.jit import JIT_OPTIONS
 from coupling.fem.petsc_options import configure
 
-from .k_epsilon import STANDARD, KEpsilonCoefficients, eddy_viscosity, eps_sink_rate, eps_source
+from .k_epsilon import STANDARD, KEpsilonCoefficients, bounded_eddy_viscosity, eddy_viscosity, eps_sink_rate, eps_source
 from .k_epsilon import k_sink_rate, production, strain_rate
 
 KOLMOGOROV_C_T = 6.0
@@ -84,7 +91,7 @@ class KEpsilonStep:
 
     def __init__(self, space, u, alpha, rho, mu, dt, coefficients: KEpsilonCoefficients = STANDARD,
                  k_bcs=(), eps_bcs=(), picard=1, k_min=1e-15, eps_min=1e-15, petsc_options=None,
-                 interaction=None, production_limit=None):
+                 interaction=None, production_limit=None, realizability=None):
         element = space.ufl_element()
         if element.family() not in ("Lagrange", "Q") or element.degree() != 1 or element.value_shape():
             raise ValueError(f"space must be scalar P1 (Lagrange degree 1), got {element}")
@@ -101,8 +108,10 @@ class KEpsilonStep:
         self._lag = (fem.Function(space), fem.Function(space))
         u, alpha, rho, mu = (_coefficient(mesh, x) for x in (u, alpha, rho, mu))
         c, (k_n, e_n), (k_l, e_l) = coefficients, self._old, self._lag
-        mu_t = eddy_viscosity(rho, k_l, e_l, c)
-        p_k = production(mu_t, strain_rate(ufl.grad(u)))
+        strain = strain_rate(ufl.grad(u))
+        mu_t = (eddy_viscosity(rho, k_l, e_l, c) if realizability is None
+                else bounded_eddy_viscosity(rho, k_l, e_l, strain, realizability, c))
+        p_k = production(mu_t, strain)
         if production_limit is not None:   # Menter (1994): P_k <= limit rho eps, where strain is extreme
             p_k = ufl.min_value(p_k, float(production_limit) * rho * e_l)
         # the turbulence time scale k/eps bounded below by the Kolmogorov scale (module docstring)

@@ -41,3 +41,35 @@ def test_dropping_the_production_fails_the_case(monkeypatch):
     monkeypatch.setattr(k_epsilon_step, "production", lambda mu_t, strain: 0.0 * mu_t)
     records = vt.k_epsilon_homogeneous_shear()
     assert not all_within_tolerance(records)
+
+
+def _uniform_shear_step(realizability, shear=100.0, k0=1.0, dt=1e-3):
+    """One KEpsilonStep in u = (S y, 0) on the unit square from uniform k0 and eps0 = S k0/10 (S k/eps
+    = 10, beyond Durbin's bound): k stays uniform (no gradient to advect or diffuse). Returns
+    (k after the step, eps0)."""
+    import numpy as np
+    from dolfinx import fem, mesh
+    from mpi4py import MPI
+    m = mesh.create_unit_square(MPI.COMM_WORLD, 4, 4)
+    space = fem.FunctionSpace(m, ("Lagrange", 1))
+    u = fem.Function(fem.VectorFunctionSpace(m, ("Lagrange", 1)))
+    u.interpolate(lambda x: np.vstack([shear * x[1], 0.0 * x[0]]))
+    step = k_epsilon_step.KEpsilonStep(space, u, 1.0, 1.2, 1e-12, dt, realizability=realizability)
+    eps0 = shear * k0 / 10.0
+    step.set_state(k0, eps0)
+    step.step()
+    return step.k.x.array, eps0
+
+
+def test_the_realizability_bound_limits_the_transported_eddy_viscosity():
+    """With realizability 0.6 the k equation's mu_t* (its production here) takes Durbin's (1996)
+    time scale T = min(k/eps, 0.6/(sqrt(6) C_mu |S|)), |S| = S/sqrt(2) in simple shear; without it
+    T = k/eps. Backward Euler with the lumped sink: k1 = (k0/dt + C_mu k0 T S^2)/(1/dt + eps0/k0)."""
+    import numpy as np
+    shear, k0, dt, c_mu = 100.0, 1.0, 1e-3, STANDARD.c_mu
+    for realizability in (None, 0.6):
+        k1, eps0 = _uniform_shear_step(realizability, shear, k0, dt)
+        t_scale = k0 / eps0 if realizability is None else min(k0 / eps0, 0.6 / (math.sqrt(6.0) * c_mu * shear / math.sqrt(2.0)))
+        expected = (k0 / dt + c_mu * k0 * t_scale * shear ** 2) / (1.0 / dt + eps0 / k0)
+        assert np.allclose(k1, expected, rtol=1e-10), (realizability, k1.min(), k1.max(), expected)
+    assert 0.6 / (math.sqrt(6.0) * c_mu * shear / math.sqrt(2.0)) < k0 / eps0   # the bound acts here
