@@ -210,7 +210,8 @@ def _tfm():
                "Launder & Spalding, Comput. Methods Appl. Mech. Eng. 3 (1974) 269; seed 001 section 3.4.2 (k-epsilon "
                "dispersed, inlet intensity)",
                "standard k-epsilon gas of both models with the particle interaction sinks -2 beta k and "
-               "-2 C_3eps beta eps (Elghobashi & Abou-Arab 1983); no wall functions yet (docs/turbulence.md)",
+               "-2 C_3eps beta eps (Elghobashi & Abou-Arab 1983); standard wall functions with "
+               "walls.gas = 'wall-function' (docs/turbulence.md)",
                declared_params(cp.GasKEpsilon)),
         Effect("wall-johnson-jackson-li-benyahia", "solids-wall", TFM,
                "the Johnson-Jackson wall with phi' = phi_0 - 7 sqrt(6 pi) phi_0^2 r/(8 k) for r <= 4 k/(7 sqrt(6 pi) "
