@@ -509,14 +509,13 @@ class TFMSolver:
         if gap is None:
             return None
         c = self.c
-        _, _, _, alpha_sn = ufl.split(self.w_n)
+        _, u_sn, _, alpha_sn = ufl.split(self.w_n)
         k_g = gas_sink_coefficient(1.0 - alpha_sn, c.mu_g, gap)
         wall = self.params.solids_wall
         if not isinstance(wall, JohnsonJacksonWall):
             return k_g, None
         a = momentum_fraction(alpha_sn)
         g0 = radial_distribution_lun(a, c.alpha_max)
-        _, u_sn, _, _ = ufl.split(self.w_n)
         specularity = wall.specularity_at(ufl.sqrt(ufl.dot(u_sn, u_sn)), self.theta)
         return k_g, solids_sink_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, specularity, gap)
 
