@@ -11,13 +11,18 @@ column of table.csv, and one warning line):
 - the data: the run's bed is not the bed the data were measured in (the shipped scene of the data
   set's case: ``yue2020`` -> yue2020-rect, ``seed-reported`` -> the run's own scene name when the
   data report an experiment for it; a user's CSV names no bed and is not checked);
-- a window shorter than MIN_WINDOW_S when data are given.
+- a window shorter than MIN_WINDOW_S when data are given;
+- a spout that does not stand over the orifice: its centre at half the bed height
+  (studies.analysis.profiles.spout_centre) farther from the axis than the orifice is wide, so the
+  profiles on the axis (those measured, and the spout maximum and fountain read from them) miss it.
 
 Values are equal to 1e-9 relative (what a TOML round trip keeps).
 """
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 from . import experiment
 from ..outputs import runs
@@ -115,6 +120,18 @@ def short_window(window, data) -> list:
     return []
 
 
+def off_axis(run) -> list:
+    """A flag when the spout's centre at H0/2 lies farther from the axis than geometry.inlet_width."""
+    from . import profiles
+    from ..scene.scene import scene_from_table
+    x_c, z = profiles.spout_centre_mid_bed(run.ds)
+    width = getattr(scene_from_table(run.table).geometry, "inlet_width", None)
+    if width is None or not np.isfinite(x_c) or abs(x_c) <= width:
+        return []
+    return [f"spout off the axis: its centre at z = {z * 1e3:.0f} mm is at x = {x_c * 1e3:+.1f} mm, farther "
+            f"than the {width * 1e3:g} mm orifice is wide, so the profiles on the axis miss the spout"]
+
+
 def flags(loaded, data) -> list:
     """One list of flag texts per run (empty when the run is comparable)."""
     beds = [bed_of_run(r) for r in loaded]
@@ -127,7 +144,8 @@ def flags(loaded, data) -> list:
         for run_flags, extra in zip(out, differing(values, name)):
             run_flags += extra
     for k, run in enumerate(loaded):
-        out[k] += against_data(beds[k], data, run.ds.attrs["scene_name"]) + short_window(windows[k], data)
+        out[k] += (against_data(beds[k], data, run.ds.attrs["scene_name"]) + short_window(windows[k], data)
+                   + off_axis(run))
     return out
 
 

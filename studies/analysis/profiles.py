@@ -5,7 +5,8 @@ What seed 002 (Figs. 2 and 3) and seed 001 (Figs. 9, 10 and 13) plot, and what t
 - radial profiles v_z(x) and speed |v|(x) at a height given as z (m), z/W or H/H0;
 - fountain height: z where the axial v_z crosses zero above the bed (seed 001 section 4.2: "z at
   which v_z = 0", 135 mm measured);
-- spout boundary and diameter; maximum spout velocity (about 1 m/s measured, seed 001 section 4.2);
+- spout boundary, diameter and lateral centre (whether the spout stands over the orifice); maximum
+  spout velocity (about 1 m/s measured, seed 001 section 4.2);
 - granular temperature Theta on the axis and across the bed when the run carries it (seed 001 Fig. 13).
 
 Every profile is an xarray.DataArray with ``units`` and ``long_name``; scalars are floats in SI units
@@ -220,6 +221,29 @@ def spout_width_mid_bed(ds, criterion: str = "velocity"):
     spout widens up the bed, so a fixed fraction of the bed rather than a fixed height)."""
     z = 0.5 * runs.bed_height(ds)
     return spout_diameter(ds, z, criterion), z
+
+
+def spout_centre(ds, z: float) -> float:
+    """x_c (m): the lateral centre of the upward solids flux at height z,
+    x_c = sum x alpha_s max(v_z, 0) / sum alpha_s max(v_z, 0) over the averaging grid's row.
+
+    On a symmetric spout x_c = 0; a spout that leans or has attached to one wall of the base has
+    |x_c| of the order of its own width, and then the profiles on the axis x = 0 (the measured ones)
+    do not describe it (studies.analysis.comparability flags it). Axisymmetric runs: 0 by construction.
+    NaN when no solids rise at z."""
+    if runs.is_axisymmetric(ds) or ds["x"].values.min() >= 0.0:
+        return 0.0
+    v = np.nan_to_num(radial_velocity(ds, z).values, nan=0.0)
+    a = np.nan_to_num(at_height(ds, "solids_fraction", z).values, nan=0.0)
+    flux = np.where(a >= ALPHA_MIN, a * np.maximum(v, 0.0), 0.0)
+    total = flux.sum()
+    return float((ds["x"].values * flux).sum() / total) if total > 0.0 else math.nan
+
+
+def spout_centre_mid_bed(ds):
+    """(x_c, z) in m: spout_centre at half the static bed height H0, where spout_width_mid_bed is read."""
+    z = 0.5 * runs.bed_height(ds)
+    return spout_centre(ds, z), z
 
 
 def spout_diameter_profile(ds, z_values, criterion: str = "velocity") -> xr.DataArray:

@@ -28,7 +28,8 @@ between meshes stand out of that noise.
 Refusals (SceneError, exit 2, nothing written): a folder without a readable result.nc, runs of
 different geometries, a dataset measured in another bed, a height outside the averaging grid.
 Flags (the ``flags`` column of table.csv and one warning line, studies.analysis.comparability): runs whose
-beds or averaging windows differ, a bed other than the data's, a window too short for measurements.
+beds or averaging windows differ, a bed other than the data's, a window too short for measurements,
+a spout whose centre stands off the axis (then the axis profiles miss it).
 Measured points outside a run's profile are counted (``points used`` columns, one warning line) and
 an error is left out when too few remain (metrics.enough_points).
 Every output is rendered in memory first and then written file by file through a temporary name.
@@ -141,7 +142,7 @@ def characteristics(ds, data) -> dict:
     vmax, zmax = profiles.max_spout_velocity(ds)
     width, z_width = profiles.spout_width_mid_bed(ds)
     row = {"fountain_height": fh, "max_velocity": vmax, "z_max_velocity": zmax, "spout_width": width,
-           "z_spout_width": z_width}
+           "z_spout_width": z_width, "spout_centre": profiles.spout_centre_mid_bed(ds)[0]}
     nrmses = []
     for d in data:
         for prof in d.profiles:
@@ -266,7 +267,10 @@ def table_columns(data):
              C("spout_width", "spout width at half the bed height (axial v_z = 0)", "m", ".4f"),
              C("spout_width_se", "standard error", "m", ".2g"),
              C("z_spout_width", "height of the spout width", "m", ".4f"),
-             C("flags", "flags: differences in bed, window or data (studies/analysis/comparability.py)"),
+             C("spout_centre", "lateral centre of the spout at half the bed height", "m", "+.4f"),
+             C("spout_centre_se", "standard error", "m", ".2g"),
+             C("flags", "flags: differences in bed, window or data, a spout off the axis "
+                        "(studies/analysis/comparability.py)"),
              C("run", "run folder")]
     return cols
 

@@ -8,7 +8,8 @@ On the zhao2008-slot averaging grid (4 mm cells: x = +-2, +-6, ... mm, z = 2, 6,
 - v_x = (3/4) v_z, so |v| = (5/4) |v_z|;
 - alpha_s = 0.05 + 0.55 clip((|x| - 8 mm) / 12 mm, 0, 1) in the bed (z <= H0), 0.05 in the spout above
   it up to solids_top (0.16 m), 0 elsewhere (mid-value 0.325 is reached at |x| = 14 mm);
-- Theta = 1e-3 (1 + z) m2/s2 when asked for.
+- Theta = 1e-3 (1 + z) m2/s2 when asked for;
+- x_c: the whole pattern moved sideways, |x| read as |x - x_c| (a spout standing off the axis).
 """
 import numpy as np
 
@@ -19,8 +20,9 @@ from studies.scene.scene_text import resolved_toml
 W_SPOUT = 0.008
 
 
-def fields(x, z, v_max=1.0, h_f=0.135, z_peak=0.06, r_s=0.016, h0=0.10, solids_top=0.16, theta=False):
+def fields(x, z, v_max=1.0, h_f=0.135, z_peak=0.06, r_s=0.016, h0=0.10, solids_top=0.16, theta=False, x_c=0.0):
     X, Z = np.meshgrid(x, z)
+    X = X - x_c
     r_s = r_s(Z) if callable(r_s) else r_s
     f = np.clip((r_s - np.abs(X)) / W_SPOUT, -0.5, 1.0)
     V = v_max * np.maximum(np.minimum(Z / z_peak, (h_f - Z) / (h_f - z_peak)), -0.2)

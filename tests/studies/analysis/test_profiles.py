@@ -106,6 +106,24 @@ def test_spout_width_at_half_the_static_bed():
     assert width == pytest.approx(2 * (0.010 + 0.1 * 0.05), rel=1e-9)
 
 
+@pytest.mark.parametrize("x_c", [0.0, 0.024, -0.012])
+def test_spout_centre_follows_a_spout_moved_off_the_axis(x_c):
+    """The pattern moved by x_c, a multiple of the 4 mm grid spacing: the grid's columns lie
+    symmetrically about x_c over the upward flux (|x - x_c| < R_s = 16 mm), so the flux-weighted
+    centre is x_c itself; the axis profile then no longer holds the spout's maximum."""
+    ds = synthetic_result(x_c=x_c)
+    centre, z = profiles.spout_centre_mid_bed(ds)
+    assert z == pytest.approx(0.05)
+    assert centre == pytest.approx(x_c, abs=1e-12)
+    if abs(x_c) > 0.016:   # the axis is outside the spout: its v_z is the annulus's -V/2
+        assert float(profiles.axial_velocity(ds).interp(z=0.05)) < 0.0
+
+
+def test_spout_centre_is_nan_where_no_solids_rise():
+    """Above the solids (solids_top = 0.16 m) alpha_s = 0 everywhere: no upward flux, no centre."""
+    assert math.isnan(profiles.spout_centre(synthetic_result(), 0.17))
+
+
 def test_granular_temperature_when_present(ds):
     """Theta = 1e-3 (1 + z): 1.05e-3 m2/s2 at z = 0.05 m on the axis and across the bed."""
     th = profiles.granular_temperature_axis(ds)

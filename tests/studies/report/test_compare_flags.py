@@ -99,3 +99,23 @@ def test_a_short_window_is_not_flagged_without_data(runs_pair, capsys, tmp_path)
     b = _run(root, "b", "numerics.average_start=1.99", model="dem")
     rows, warnings = _compare(capsys, [a, b], tmp_path / "out")
     assert warnings == []
+
+
+@pytest.mark.parametrize("x_c, flagged", [(0.008, False), (0.012, True), (-0.024, True)])
+def test_a_spout_off_the_axis_is_flagged(runs_pair, capsys, tmp_path, x_c, flagged):
+    """The synthetic spout moved sideways by x_c: its centre at H0/2 is x_c (tests/studies/analysis/
+    test_profiles.py), the table carries it, and a centre farther from the axis than zhao2008-slot's
+    9 mm orifice is wide is a flag on that run alone, with the centre in mm."""
+    root, dirs = runs_pair
+    moved = write_run(root / f"moved{x_c:+.3f}", synthetic_result(x_c=x_c))
+    rows, warnings = _compare(capsys, [dirs[0], moved], tmp_path / "out")
+    flags = [k for k in rows[0] if k.startswith("flags")][0]
+    centre = [k for k in rows[0] if k.startswith("lateral centre of the spout")][0]
+    assert float(rows[1][centre]) == pytest.approx(x_c, abs=1e-4) and float(rows[0][centre]) == pytest.approx(0.0)
+    assert rows[0][flags] == ""
+    if flagged:
+        assert rows[1][flags] == (f"spout off the axis: its centre at z = 50 mm is at x = {x_c * 1e3:+.1f} mm, farther "
+                                  "than the 9 mm orifice is wide, so the profiles on the axis miss the spout")
+        assert len(warnings) == 1 and "spout off the axis" in warnings[0]
+    else:
+        assert rows[1][flags] == "" and warnings == []
