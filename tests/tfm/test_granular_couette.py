@@ -232,6 +232,7 @@ def li_benyahia_reference():
     return couette(closures, HEIGHT, ALPHA, -SPEED / 2, SPEED / 2)
 
 
+@pytest.mark.validate
 def test_li_benyahia_verify_case_is_within_its_tolerances(li_benyahia_reference):
     """spoutbed verify tfm.granular_couette --set friction_wall=0.2: the solver with Li & Benyahia's walls
     against the BVP with them (orders in h, Richardson extrapolation, errors at N 64; measured 2.7e-3 for
@@ -244,6 +245,15 @@ def test_li_benyahia_verify_case_is_within_its_tolerances(li_benyahia_reference)
     assert tau["expected"] == pytest.approx(ref.tau, rel=1e-6)
     r = (SPEED / 2 - ref.u(HEIGHT)) / math.sqrt(3.0 * ref.theta(HEIGHT))
     assert r > 2.08
+
+
+def test_the_published_wall_friction_gives_the_bvp_wall_shear(li_benyahia_reference):
+    """`make test`'s share of the verify case above (`make validate`, about a minute): the solver with
+    mu_w = 0.2 at N 32 has the BVP's wall shear stress within twice its discretisation error there
+    (5.4e-3 measured), the bar the halved friction below fails by far."""
+    wall = WallJohnsonJacksonLiBenyahia(friction_wall=FRICTION_WALL, restitution_wall=E_WALL)
+    error = steady_strip(32, solids_wall=wall).wall_shear_stress() / li_benyahia_reference.tau - 1.0
+    assert abs(error) < 2 * 5.4e-3, error
 
 
 def test_a_halved_wall_friction_is_seen(li_benyahia_reference):

@@ -1,7 +1,7 @@
 """The plane jet case of coupling/verification_turbulence.py: its profile reader on a profile whose
-half width, centreline speed and momentum flux are known, and the case itself on its coarser mesh
-(about a minute): the k-epsilon gas of coupling.gas_vans spreads the jet at the measured rate and
-decays it as the self-similar jet does."""
+half width, centreline speed and momentum flux are known, and (`make validate`: one to two minutes)
+the case itself on its coarser mesh: the k-epsilon gas of coupling.gas_vans spreads the jet at the
+measured rate and decays it as the self-similar jet does."""
 import math
 
 import numpy as np
@@ -23,6 +23,7 @@ def test_jet_rows_of_a_gaussian_profile():
     assert flux == pytest.approx(u0 ** 2 * b * math.sqrt(math.pi / (8.0 * math.log(2.0))), rel=1e-5)
 
 
+@pytest.mark.validate
 def test_the_plane_jet_spreads_and_decays_as_measured_on_the_coarse_mesh():
     """20 x 40 half plane to 0.4 s: spreading rate within 15 % of the measured 0.10 (0.1016 on
     2026-12-23) and centreline decay exponent within 10 % of -1/2 (half C_mu gives a spreading
