@@ -77,10 +77,14 @@ def wall_nodes(space, facet_tags, wall_tag):
     ds = ufl.Measure("ds", domain=msh, subdomain_data=facet_tags)
     q = ufl.TestFunction(space)
     y_p = wall_distance(msh)
-    sums = [assemble_vector(fem.form(w * q * ds(wall_tag))) for w in (y_p, 1.0)]
-    for vec in sums:
+    local = []
+    for w in (y_p, 1.0):
+        vec = assemble_vector(fem.form(w * q * ds(wall_tag)))
         vec.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
-    return dofs, sums[0].array[dofs] / sums[1].array[dofs]
+        vec.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
+        with vec.localForm() as values:   # owned and ghost entries: dofs holds both under MPI
+            local.append(values.array[dofs].copy())
+    return dofs, local[0] / local[1]
 
 
 def realizable_eddy_viscosity(rho, k, eps, grad_u, c=STANDARD):
