@@ -128,8 +128,8 @@ def off_axis(run) -> list:
     width = getattr(scene_from_table(run.table).geometry, "inlet_width", None)
     if width is None or not np.isfinite(x_c) or abs(x_c) <= width:
         return []
-    return [f"spout off the axis: its centre at z = {z * 1e3:.0f} mm is at x = {x_c * 1e3:+.1f} mm, farther "
-            f"than the {width * 1e3:g} mm orifice is wide, so the profiles on the axis miss the spout"]
+    return [f"spout off the axis: centre x = {x_c * 1e3:+.1f} mm at z = {z * 1e3:.0f} mm, beyond the "
+            f"{width * 1e3:g} mm orifice width (axis profiles miss it)"]
 
 
 def flags(loaded, data) -> list:

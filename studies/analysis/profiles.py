@@ -177,50 +177,70 @@ def max_spout_velocity(ds):
     return float(v[i]), float(z[i])
 
 
-def _outward(ds, prof, side):
-    """(distance from the axis in m, values) along one side of the axis, starting on the axis."""
+def _outward(ds, prof, side, origin=0.0):
+    """(distance from x = origin in m, values) along one side of it, starting at it."""
     x = ds["x"].values
-    axis = float(np.interp(0.0, x, prof)) if x.min() < 0.0 < x.max() else float(prof[np.argmin(np.abs(x))])
-    keep = x > 0.0 if side > 0 else x < 0.0
-    order = np.argsort(np.abs(x[keep]))
-    return np.r_[0.0, np.abs(x[keep])[order]], np.r_[axis, prof[keep][order]]
+    at_origin = (float(np.interp(origin, x, prof)) if x.min() < origin < x.max()
+                 else float(prof[np.argmin(np.abs(x - origin))]))
+    keep = x > origin if side > 0 else x < origin
+    order = np.argsort(np.abs(x[keep] - origin))
+    return np.r_[0.0, np.abs(x[keep] - origin)[order]], np.r_[at_origin, prof[keep][order]]
 
 
-def spout_boundary(ds, z: float, criterion: str = "velocity"):
-    """(x_left, x_right) in m: the spout edges at height z, moving out from the axis.
+def spout_boundary(ds, z: float, criterion: str = "velocity", centre: float = 0.0):
+    """(x_left, x_right) in m: the spout edges at height z, moving out from x = centre (the axis by
+    default; spout_width_mid_bed starts from the spout's own centre, spout_centre).
 
-    criterion 'velocity': the first |x| where v_z falls through zero (upward spout, downward annulus;
-    seed 001 section 1 and Fig. 10). criterion 'fraction': the first |x| where alpha_s rises through
-    the mid-value (alpha_s(0, z) + max_x alpha_s(x, z)) / 2 between the dilute spout and the densest
-    annulus at that height. Axisymmetric runs have no left side: x_left = -x_right."""
+    criterion 'velocity': the first |x - centre| where v_z falls through zero (upward spout, downward
+    annulus; seed 001 section 1 and Fig. 10), or the last grid point with a value when the upward
+    stream runs on to the wall. criterion 'fraction': the first |x - centre| where
+    alpha_s rises through the mid-value (alpha_s(centre, z) + max_x alpha_s(x, z)) / 2 between the
+    dilute spout and the densest annulus at that height. Axisymmetric runs have no left side:
+    x_left = -x_right."""
     if criterion == "velocity":
         prof, level, rising = radial_velocity(ds, z).values, 0.0, False
     elif criterion == "fraction":
         prof = at_height(ds, "solids_fraction", z).values
-        on_axis_value = _outward(ds, prof, +1)[1][0]
-        level, rising = 0.5 * (on_axis_value + np.nanmax(prof)), True
+        at_centre = _outward(ds, prof, +1, centre)[1][0]
+        level, rising = 0.5 * (at_centre + np.nanmax(prof)), True
     else:
         raise SceneError("criterion", "must be 'velocity' or 'fraction'", criterion)
-    right = first_crossing(*_outward(ds, prof, +1), level, rising)
+    edge = _edge if criterion == "velocity" else first_crossing
+    right = centre + edge(*_outward(ds, prof, +1, centre), level, rising)
     if runs.is_axisymmetric(ds) or ds["x"].values.min() >= 0.0:
         return -right, right
-    left = first_crossing(*_outward(ds, prof, -1), level, rising)
-    return -left, right
+    left = centre - edge(*_outward(ds, prof, -1, centre), level, rising)
+    return left, right
 
 
-def spout_diameter(ds, z: float, criterion: str = "velocity") -> float:
-    """Spout width (slot) or diameter (conical) D_s = x_right - x_left (m) at height z (see
-    spout_boundary for the criterion)."""
-    left, right = spout_boundary(ds, z, criterion)
+def _edge(distance, values, level, rising):
+    """The spout's edge along one side: first_crossing, or, where the upward stream runs on to the
+    wall (v_z still above the level at the last point with a value: a jet attached to the base), that
+    last point."""
+    found = first_crossing(distance, values, level, rising)
+    finite = np.flatnonzero(np.isfinite(values))
+    if math.isnan(found) and finite.size and values[finite[-1]] > level:
+        return float(distance[finite[-1]])
+    return found
+
+
+def spout_diameter(ds, z: float, criterion: str = "velocity", centre: float = 0.0) -> float:
+    """Spout width (slot) or diameter (conical) D_s = x_right - x_left (m) at height z, measured out
+    from x = centre (see spout_boundary)."""
+    left, right = spout_boundary(ds, z, criterion, centre)
     return right - left
 
 
 def spout_width_mid_bed(ds, criterion: str = "velocity"):
     """(D_s, z) in m: the spout width (slot) or diameter (conical) at half the static bed height H0
     (studies.outputs.runs.bed_height), one number to set runs side by side (seed 001 section 4.1: the
-    spout widens up the bed, so a fixed fraction of the bed rather than a fixed height)."""
+    spout widens up the bed, so a fixed fraction of the bed rather than a fixed height). Measured out
+    from the spout's own centre there (spout_centre; the axis when no solids rise), so that a spout
+    standing beside the axis still has its width (up to the wall's last grid point when it leans on
+    it); for a spout over the orifice the edges are those found from the axis."""
     z = 0.5 * runs.bed_height(ds)
-    return spout_diameter(ds, z, criterion), z
+    centre = spout_centre(ds, z)
+    return spout_diameter(ds, z, criterion, centre if np.isfinite(centre) else 0.0), z
 
 
 def spout_centre(ds, z: float) -> float:

@@ -264,13 +264,12 @@ def table_columns(data):
              C("max_velocity_se", "standard error", "m/s", ".2g"),
              C("z_max_velocity", "height of maximum velocity", "m", ".4f"),
              C("max_velocity_error", "maximum velocity error", "-", "+.3f"),
-             C("spout_width", "spout width at half the bed height (axial v_z = 0)", "m", ".4f"),
+             C("spout_width", "spout width at H0/2", "m", ".4f"),
              C("spout_width_se", "standard error", "m", ".2g"),
              C("z_spout_width", "height of the spout width", "m", ".4f"),
-             C("spout_centre", "lateral centre of the spout at half the bed height", "m", "+.4f"),
+             C("spout_centre", "spout centre x at H0/2", "m", "+.4f"),
              C("spout_centre_se", "standard error", "m", ".2g"),
-             C("flags", "flags: differences in bed, window or data, a spout off the axis "
-                        "(studies/analysis/comparability.py)"),
+             C("flags", "flags: differences in bed, window or data (studies/analysis/comparability.py)"),
              C("run", "run folder")]
     return cols
 

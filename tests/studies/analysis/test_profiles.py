@@ -110,13 +110,26 @@ def test_spout_width_at_half_the_static_bed():
 def test_spout_centre_follows_a_spout_moved_off_the_axis(x_c):
     """The pattern moved by x_c, a multiple of the 4 mm grid spacing: the grid's columns lie
     symmetrically about x_c over the upward flux (|x - x_c| < R_s = 16 mm), so the flux-weighted
-    centre is x_c itself; the axis profile then no longer holds the spout's maximum."""
+    centre is x_c itself and the width about it 2 R_s; the axis profile then no longer holds the
+    spout's maximum."""
     ds = synthetic_result(x_c=x_c)
     centre, z = profiles.spout_centre_mid_bed(ds)
     assert z == pytest.approx(0.05)
     assert centre == pytest.approx(x_c, abs=1e-12)
+    # the width is read out from that centre: v_z falls through zero at |x - x_c| = R_s on both sides
+    assert profiles.spout_width_mid_bed(ds)[0] == pytest.approx(2 * 0.016, abs=1e-12)
+    assert profiles.spout_boundary(ds, 0.05, centre=centre) == (pytest.approx(x_c - 0.016), pytest.approx(x_c + 0.016))
     if abs(x_c) > 0.016:   # the axis is outside the spout: its v_z is the annulus's -V/2
         assert float(profiles.axial_velocity(ds).interp(z=0.05)) < 0.0
+
+
+def test_a_spout_leaning_on_the_wall_is_as_wide_as_it_reaches():
+    """Moved to x_c = 66 mm the spout (|x - x_c| < 16 mm) runs past the outermost grid column, 74 mm:
+    v_z there is still V (f = 1), so its right edge is that column and its left one x_c - R_s = 50 mm
+    (a column, where f = 0): 24 mm wide, whatever the truncated flux puts its centre at."""
+    ds = synthetic_result(x_c=0.066)
+    assert 0.050 < profiles.spout_centre_mid_bed(ds)[0] < 0.066
+    assert profiles.spout_width_mid_bed(ds)[0] == pytest.approx(0.024, abs=1e-12)
 
 
 def test_spout_centre_is_nan_where_no_solids_rise():

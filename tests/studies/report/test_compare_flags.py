@@ -110,12 +110,12 @@ def test_a_spout_off_the_axis_is_flagged(runs_pair, capsys, tmp_path, x_c, flagg
     moved = write_run(root / f"moved{x_c:+.3f}", synthetic_result(x_c=x_c))
     rows, warnings = _compare(capsys, [dirs[0], moved], tmp_path / "out")
     flags = [k for k in rows[0] if k.startswith("flags")][0]
-    centre = [k for k in rows[0] if k.startswith("lateral centre of the spout")][0]
+    centre = [k for k in rows[0] if k.startswith("spout centre x at H0/2")][0]
     assert float(rows[1][centre]) == pytest.approx(x_c, abs=1e-4) and float(rows[0][centre]) == pytest.approx(0.0)
     assert rows[0][flags] == ""
     if flagged:
-        assert rows[1][flags] == (f"spout off the axis: its centre at z = 50 mm is at x = {x_c * 1e3:+.1f} mm, farther "
-                                  "than the 9 mm orifice is wide, so the profiles on the axis miss the spout")
+        assert rows[1][flags] == (f"spout off the axis: centre x = {x_c * 1e3:+.1f} mm at z = 50 mm, beyond the "
+                                  "9 mm orifice width (axis profiles miss it)")
         assert len(warnings) == 1 and "spout off the axis" in warnings[0]
     else:
         assert rows[1][flags] == "" and warnings == []
