@@ -7,7 +7,9 @@ The bed is the scene's outline meshed with the sizes of the project's gmsh recip
 geometry.depth deep (polymesh.py); any planar Section (section.py, e.g. the gmsh mesh) can be passed
 instead. The phases are `particles` (the scene's d, rho_s, e_ss, alpha_max) and `air` (the scene's
 rho_g and mu_g at constant density, as in the project's TFM; both phases isothermal at TEMPERATURE
-through a large heat capacity, ISOTHERMAL_CP, see closures.differences), laminar gas, kineticTheory solids (closures.py), no virtual mass or lift.
+through a large heat capacity, ISOTHERMAL_CP, see closures.differences), a laminar gas or, with the
+effect turbulence-k-epsilon, OpenFOAM's kEpsilon air (turbulence.py), kineticTheory solids
+(closures.py), no virtual mass or lift.
 The solids fraction is patched as the project's TFM does (numerics.tfm_initial_fraction in the
 cells whose centre lies below the static bed height H0, 0 above), Theta = 1e-4 m2/s2, both phases
 at rest. The gas enters the inlet at operating.inlet_velocity (ramped linearly over
@@ -30,6 +32,7 @@ import numpy as np
 from . import closures as cl
 from .foam_text import Raw, entries, foam_file, nonuniform
 from .polymesh import write_polymesh
+from .turbulence import air_fields, turbulence_air
 
 MAX_COURANT = 0.5
 """maxCo of the adaptive time step (the gas jet's Courant number)."""
@@ -126,6 +129,7 @@ def fv_schemes() -> dict:
             '"div\\(alphaRhoPhi.*,K.*\\)"': lim,
             '"div\\(alphaPhi.*,p\\)"': lim,
             '"div\\(alphaRhoPhi.*,Theta.*\\)"': lim,
+            '"div\\(alphaRhoPhi.*,(k|epsilon).*\\)"': lim,   # the kEpsilon air (turbulence.py)
         },
         "laplacianSchemes": {"default": "Gauss linear uncorrected", "bounded": "Gauss linear uncorrected"},
         "interpolationSchemes": {"default": "linear"},
@@ -143,6 +147,7 @@ def fv_solution() -> dict:
             "p_rgh": {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-8, "relTol": 0},
             "p_rghFinal": {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-8, "relTol": 0},
             '"U.*"': smooth(1e-5), '"(h|e).*"': smooth(1e-6), '"Theta.*"': smooth(1e-6),
+            '"(k|epsilon).*"': smooth(1e-8),
         },
         "PIMPLE": {"nOuterCorrectors": 3, "nCorrectors": 1, "nNonOrthogonalCorrectors": 0},
         "relaxationFactors": {"equations": {'".*"': 1}},
@@ -151,7 +156,7 @@ def fv_solution() -> dict:
 
 DIMENSIONS = {"alpha": "[0 0 0 0 0 0 0]", "U": "[0 1 -1 0 0 0 0]", "p": "[1 -1 -2 0 0 0 0]",
               "p_rgh": "[1 -1 -2 0 0 0 0]", "T": "[0 0 0 1 0 0 0]", "Theta": "[0 2 -2 0 0 0 0]", "nut": "[0 2 -1 0 0 0 0]",
-              "alphat": "[1 -1 -1 0 0 0 0]"}
+              "alphat": "[1 -1 -1 0 0 0 0]", "k": "[0 2 -2 0 0 0 0]", "epsilon": "[0 2 -3 0 0 0 0]"}
 
 
 def field_text(name, internal, boundary: dict) -> str:
@@ -212,6 +217,7 @@ def initial_fields(scene, params, centroids) -> dict:
         "nut.particles": field_text("nut.particles", uniform(0), {k: calc(0) for k in ("inlet", "outlet", "walls")}),
         "alphat.particles": field_text("alphat.particles", uniform(0),
                                        {k: calc(0) for k in ("inlet", "outlet", "walls")}),
+        **air_fields(scene, params, field_text),
     }
 
 
@@ -239,7 +245,7 @@ def write_case(scene, folder, end_time: float, write_interval: float | None = No
         "constant/thermophysicalProperties.particles": foam_file(
             "dictionary", "thermophysicalProperties.particles", thermo(params.particles.rho_s), "constant"),
         "constant/turbulenceProperties.air": foam_file("dictionary", "turbulenceProperties.air",
-                                                       {"simulationType": "laminar"}, "constant"),
+                                                       turbulence_air(params), "constant"),
         "constant/turbulenceProperties.particles": foam_file("dictionary", "turbulenceProperties.particles",
                                                              turbulence_particles(params), "constant"),
         "system/controlDict": foam_file("dictionary", "controlDict", control_dict(end_time, write_interval, max_dt),

@@ -27,6 +27,8 @@ from __future__ import annotations
 from studies.errors import SceneError
 from tfm.closures.johnson_jackson_wall import li_benyahia_k, li_benyahia_phi0
 
+from . import turbulence
+
 DRAG = {"drag-gidaspow": "GidaspowErgunWenYu", "drag-ergun": "Ergun", "drag-wen-yu": "WenYu"}
 VISCOSITY = {"viscosity-syamlal-obrien": "Syamlal", "viscosity-gidaspow": "Gidaspow"}
 CONDUCTIVITY = {"syamlal": "Syamlal", "gidaspow": "Gidaspow"}
@@ -132,6 +134,7 @@ def differences(scene, params) -> list[str]:
         out.append("frictional viscosity: the scene has none; JohnsonJacksonSchaeffer adds Schaeffer's")
     if c.bulk_viscosity is None:
         out.append("bulk viscosity: the scene has none; OpenFOAM's kineticTheory always adds Lun's lambda")
+    out += turbulence.differences(scene, params)
     out.append("energy: v1912 twoPhaseEulerFoam always solves both phases' energy equations; both phases have a "
                "constant density (the scene's rho_g and rho_s, as the project's TFM) and a heat capacity of 1e6 J/(kg K), "
                "which keeps the isothermal run's temperatures from drifting")

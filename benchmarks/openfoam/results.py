@@ -131,7 +131,8 @@ def build_result(scene, info, log=print):
     series["pressure_drop"] = np.interp(times, pt, dp) if len(pt) else np.full(len(times), np.nan)
     snaps = [s for _, s in window]
     fields = _masked(grid_fields(scene, averages(snaps), sampler), sampler(averages(snaps)["alpha"]))
-    attrs = {"openfoam": "OpenFOAM v1912 twoPhaseEulerFoam (Debian openfoam 1912), kineticTheory particles, laminar air",
+    air = "kEpsilon air" if cl.params_of(scene).gas_turbulence is not None else "laminar air"
+    attrs = {"openfoam": f"OpenFOAM v1912 twoPhaseEulerFoam (Debian openfoam 1912), kineticTheory particles, {air}",
              "averaging": "the written times inside the window, equal weights; solids velocity and granular_temperature "
                           "phase-weighted <alpha_s f>/<alpha_s>, the rest plain",
              "averaged_time_s": float(end - start), "averaged_snapshots": len(snaps), "end_time_s": float(times[-1]),
