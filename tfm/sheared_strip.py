@@ -19,7 +19,8 @@ How the solver is made to carry it (its two verification options, tfm.solver):
   DG0 solids fraction and granular temperature see the flow only through u_y, which is 0 in the
   steady state;
 - the gas has density GAS_DENSITY and viscosity GAS_VISCOSITY, so small that its drag, the exchange
-  3 beta Theta and its stresses are below 1e-10 of the solids' terms: a solids-only flow.
+  3 beta Theta and its stresses are below 1e-10 of the solids' terms: a solids-only flow (a gas
+  turbulence the params carry, as zhao2008-slot's k-epsilon, is left out with the gas).
 
 Everything else is the production step: the closures given (those of the zhao2008-slot scene by
 default, tfm.params: Syamlal-O'Brien viscosity, Lun pressure, bulk viscosity, g0 and dissipation,
@@ -113,7 +114,7 @@ class ShearedStrip:
         dt = SHEAR_STEP * height / wall_speed
         m, facet_tags = strip_mesh(height, cells)
         params = dataclasses.replace(params, gas=Gas(rho_g=GAS_DENSITY, mu_g=GAS_VISCOSITY), gravity=0.0,
-                                     front_back_gap=None,
+                                     front_back_gap=None, gas_turbulence=None,
                                      element="P1-P1", time=TimeStepping(dt=dt, t_end=1e6 * dt, dt_min=1e-3 * dt),
                                      initial_alpha_s=alpha_s, bed_height=2.0 * height)
         self.solver = TFMSolver(m, facet_tags, params, wall_velocity=self.wall_velocity, periodic_sides=SIDE)

@@ -80,7 +80,8 @@ def test_a_wall_function_wall_needs_the_k_epsilon_gas():
 @pytest.mark.parametrize("model", ["tfm", "dem"])
 def test_the_scene_refuses_it_without_the_effect_in_one_line(tmp_path, capsys, model):
     out = tmp_path / "run"
-    assert main(["run", "zhao2008-slot", "--model", model, "--out", str(out), "--set", "walls.gas=wall-function"]) == 2
+    assert main(["run", "zhao2008-slot", "--model", model, "--out", str(out), "--set", "walls.gas=wall-function",
+                 "--set", "effects.turbulence-k-epsilon=off"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("spoutbed: error: walls.gas: ")
     assert "needs the effect turbulence-k-epsilon" in err

@@ -46,7 +46,7 @@ def test_keys_away_from_their_default_and_effects_still_tell_another_run():
     base = fingerprint(_scene())
     assert fingerprint(_scene("numerics.mesh_ratio=4")) != base
     assert fingerprint(_scene("gas.density=1.2")) != base
-    assert fingerprint(_scene("effects.turbulence-k-epsilon.intensity=0.05")) != base   # on at its defaults
+    assert fingerprint(_scene("effects.turbulence-k-epsilon.intensity=0.05")) != base   # not the scene's 0.0619
     assert fingerprint(_scene("effects.contact-linear.stiffness=999.0")) != base
     assert fingerprint(_scene("numerics.end_time=8.0")) == base                       # RESUMABLE
     assert "end_time" in RESUMABLE["numerics"]

@@ -25,7 +25,7 @@ from studies.report import demo
 from studies.report.report import DIGITS, KEY_TABLES, report
 
 WIDTH, HEIGHT = 1280, 800
-REFERENCE = demo.REFERENCE / "zhao2008-slot-compare"
+REFERENCE = demo.REFERENCE / "zhao2008-slot-compare-k-epsilon"
 
 PROBE = """<script>
 window.addEventListener("load", function () {

@@ -1,7 +1,8 @@
 """`spoutbed run SCENE --model dem` with the k-epsilon gas (effect turbulence-k-epsilon in the CFD-DEM
 gas, coupling.turbulence.gas_model through coupling.gas_vans): the eddy viscosity is written as a
 field of result.nc, the run resumes from its checkpoint as a straight run goes, and the k-epsilon
-step's cost is in the gas split; without the effect the gas gets no turbulence parameters (so none of it is built)."""
+step's cost is in the gas split; the shipped zhao2008-slot has seed 001's inlet values, and with the effect
+switched off the gas gets no turbulence parameters (so none of it is built)."""
 import json
 
 import numpy as np
@@ -12,12 +13,9 @@ from studies.outputs.results import read_result
 
 from test_run_dem import SMALL
 
-K_EPSILON = ["--set", "effects.turbulence-k-epsilon.intensity=0.0619",
-             "--set", "effects.turbulence-k-epsilon.length_scale=7.875e-4"]
-
 
 def _run(out, end, *extra):
-    return main(["run", "zhao2008-slot", "--model", "dem", "--out", str(out), *SMALL, *K_EPSILON,
+    return main(["run", "zhao2008-slot", "--model", "dem", "--out", str(out), *SMALL,
                  "--set", f"numerics.end_time={end}", *extra])
 
 
@@ -43,6 +41,7 @@ def test_the_k_epsilon_gas_writes_mu_t_resumes_and_costs_its_split(tmp_path):
 def test_the_cfd_dem_gas_gets_turbulence_parameters_only_when_the_scene_switches_it_on():
     from studies.scene.coupling_params import coupling_params
     from studies.scene.scene import load_scene
-    assert coupling_params(load_scene("zhao2008-slot", [], models=("dem",))).gas.turbulence is None
-    params = coupling_params(load_scene("zhao2008-slot", K_EPSILON[1::2], models=("dem",))).gas.turbulence
+    off = ["effects.turbulence-k-epsilon=off", "walls.gas=no-slip"]
+    assert coupling_params(load_scene("zhao2008-slot", off, models=("dem",))).gas.turbulence is None
+    params = coupling_params(load_scene("zhao2008-slot", [], models=("dem",))).gas.turbulence
     assert params.intensity == pytest.approx(0.0619) and params.length_scale == pytest.approx(7.875e-4)

@@ -51,11 +51,8 @@ def straight(tmp_path_factory):
 def test_tiny_run_writes_the_results_schema(straight, capsys):
     ds = read_result(straight / "result.nc")
     assert ds.attrs["model"] == "tfm" and ds.attrs["scene_name"] == "zhao2008-slot"
-    for name in VARIABLES:          # granular_temperature (optional in the schema) included
-        if name.startswith("gas_viscosity_turbulent"):   # only with the k-epsilon gas (tests/tfm/test_gas_turbulence.py)
-            assert name not in ds, name
-        else:
-            assert name in ds, name
+    for name in VARIABLES:          # granular_temperature and the scene's k-epsilon gas's mu_t included
+        assert name in ds, name
     assert ds["time"].values[-1] == pytest.approx(0.003)
     dp = ds["pressure_drop"].values
     assert np.all(np.isfinite(dp)) and np.all(dp > 0)
