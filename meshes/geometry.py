@@ -148,18 +148,23 @@ class MeshSpec:
     The size grows linearly from ``inlet_cell_size`` at the inlet to
     ``cell_size`` at distance ``refine_distance``.  ``kind`` is "2d" (planar,
     for the pseudo-2D slot), "3d" or "axisymmetric" (conical half plane).
+    ``mirrored`` ("2d" only): the half x > 0 is meshed and its mirror image is the half x < 0, so
+    the mesh is symmetric about the axis node for node (meshes.occ_model.draw).
     """
 
     cell_size: float
     inlet_cell_size: float
     refine_distance: float
     kind: str = "2d"
+    mirrored: bool = False
 
     def __post_init__(self):
         _require_positive(self, "cell_size", "inlet_cell_size", "refine_distance")
         _require(self.inlet_cell_size <= self.cell_size, "inlet_cell_size", "must be <= cell_size",
                  f"{self.inlet_cell_size} > {self.cell_size}")
         _require(self.kind in KINDS, "kind", f"must be one of {KINDS}", f"got {self.kind!r}")
+        _require(not self.mirrored or self.kind == "2d", "mirrored", "applies to planar ('2d') meshes only",
+                 f"kind {self.kind!r}")
 
     @property
     def tdim(self) -> int:

@@ -43,7 +43,7 @@ def gmsh_session(model_name: str = "spoutbed"):
 
 def mesh_layout(gmsh, layout: Layout, spec: MeshSpec) -> None:
     """Draw the layout, tag its regions, refine near the inlet and generate the cells."""
-    domain = draw(gmsh, layout)
+    domain = draw(gmsh, layout, mirrored=spec.mirrored)
     refine = tag_regions(gmsh, layout, domain)
     add_inlet_refinement(gmsh, refine, layout.tdim, spec)
     gmsh.option.setNumber("Mesh.Algorithm", TRIANGLE_ALGORITHM[layout.sweep])
@@ -51,22 +51,47 @@ def mesh_layout(gmsh, layout: Layout, spec: MeshSpec) -> None:
     gmsh.model.mesh.generate(layout.tdim)
 
 
-def draw(gmsh, layout: Layout) -> list[int]:
+MIRROR_X = (-1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+"""The reflection x -> -x as gmsh's 4 x 4 affine matrix (by rows)."""
+
+
+def draw(gmsh, layout: Layout, mirrored: bool = False) -> list[int]:
     """Add the outline as a plane surface, sweep it if asked; return the domain entity tags.
 
     An extrusion is structured (``layout.layers`` layers, tetrahedra from split
-    prisms); a revolution is meshed unstructured.
+    prisms); a revolution is meshed unstructured. ``mirrored`` (planar outlines symmetric about
+    x = 0): the surface is split along the axis and the half x < 0 meshed as the mirror image of
+    the half x > 0 (gmsh's periodic meshing with the reflection MIRROR_X).
     """
     occ = gmsh.model.occ
     points = [occ.addPoint(*layout.embed(h, z)) for h, z in layout.outline]
     lines = [occ.addLine(a, b) for a, b in zip(points, points[1:] + points[:1])]
     surface = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+    if mirrored:
+        return _mirrored_halves(gmsh, surface, layout)
     if layout.sweep == "extrude":
         occ.extrude([(2, surface)], 0.0, layout.depth, 0.0, numElements=[layout.layers])
     elif layout.sweep == "revolve":
         occ.revolve([(2, surface)], 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 2.0 * math.pi)
     occ.synchronize()
     return [tag for _, tag in gmsh.model.getEntities(layout.tdim)]
+
+
+def _mirrored_halves(gmsh, surface: int, layout: Layout) -> list[int]:
+    """Split the planar ``surface`` along x = 0 between the outline's lowest and highest points on
+    the axis and make the left half's mesh the reflection of the right one's; return both halves."""
+    occ = gmsh.model.occ
+    on_axis = [z for h, z in layout.outline]
+    axis = occ.addLine(occ.addPoint(*layout.embed(0.0, min(on_axis))), occ.addPoint(*layout.embed(0.0, max(on_axis))))
+    occ.fragment([(2, surface)], [(1, axis)])
+    occ.synchronize()
+    halves = [tag for _, tag in gmsh.model.getEntities(2)]
+    side = {tag: occ.getCenterOfMass(2, tag)[0] for tag in halves}
+    left, right = [t for t in halves if side[t] < 0.0], [t for t in halves if side[t] > 0.0]
+    if len(left) != 1 or len(right) != 1:
+        raise RuntimeError(f"mirrored mesh: the axis split the outline into {len(halves)} pieces, not two halves")
+    gmsh.model.mesh.setPeriodic(2, left, right, list(MIRROR_X))
+    return left + right
 
 
 def tag_regions(gmsh, layout: Layout, domain: list[int]) -> list[int]:

@@ -35,4 +35,4 @@ def mesh_spec_of(scene, mesh_ratio=None) -> MeshSpec:
     n = scene.numerics
     cell = (mesh_ratio if mesh_ratio is not None else n.mesh_ratio) * scene.particles.diameter
     return MeshSpec(cell_size=cell, inlet_cell_size=min(cell, inlet_size(scene) / n.inlet_cells),
-                    refine_distance=n.refine_distance, kind=MESH_KIND[scene.geometry.kind])
+                    refine_distance=n.refine_distance, kind=MESH_KIND[scene.geometry.kind], mirrored=n.mirror_mesh)

@@ -108,6 +108,10 @@ class Numerics:
     inlet_cells: int = key(3, doc="cells across the inlet (refinement near the orifice)", rule=r.at_least(1))
     refine_distance: float = key(0.03, unit="m", doc="distance from the inlet over which cells grow to d_m",
                                  rule=r.positive())
+    mirror_mesh: bool = key(False, doc="pseudo-2D slot: mesh the half x > 0 and take its mirror image for x < 0, so "
+                            "that the mesh is symmetric about the axis node for node (gmsh's own meshes are not: "
+                            "at zhao2008-slot's d_m/d_p = 4 their asymmetry picks the wall the CFD-DEM jet attaches "
+                            "to, docs/runs/zhao2008-slot-dem-attachment)")
     dt_gas: float = key(1e-4, unit="s", doc="gas (and TFM) time step, the upper bound when adaptive",
                         rule=r.positive())
     dt_dem: float = key(5e-5, unit="s", doc="DEM time step", rule=r.positive())

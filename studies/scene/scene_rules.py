@@ -6,11 +6,19 @@ from .scene import FAMILY_KEYS, FAMILY_KINDS
 
 def check_scene(scene, models):
     _check_geometry(scene)
+    _check_mirror(scene)
     _check_bed(scene)
     from .plausibility import check_plausible
     check_plausible(scene, models)
     _check_numerics(scene, models)
     _check_walls(scene, models)
+
+
+def _check_mirror(scene):
+    """numerics.mirror_mesh: the planar slot only (its outline is symmetric about x = 0)."""
+    if scene.numerics.mirror_mesh and not (scene.geometry.family == "slot" and scene.geometry.kind == "pseudo2d"):
+        raise SceneError("numerics.mirror_mesh", "applies to the pseudo-2D slot only (geometry.family 'slot', "
+                         "geometry.kind 'pseudo2d')", True)
 
 
 def _check_walls(scene, models):

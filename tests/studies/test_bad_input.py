@@ -38,6 +38,8 @@ CASES = [
     ("zhao2008-slot", ["particles.count=1.5"], "particles.count", "must be an integer"),
     ("zhao2008-slot", ["numerics.mesh_ratio=0.5"], "numerics.mesh_ratio", "must be >= 1 for model 'dem'"),
     ("zhao2008-slot", ["geometry.kind=axisymmetric"], "geometry.kind", "family 'slot' takes"),
+    ("conical", ["numerics.mirror_mesh=true"], "numerics.mirror_mesh", "pseudo-2D slot only"),
+    ("zhao2008-slot", ["numerics.mirror_mesh=yes"], "numerics.mirror_mesh", "must be"),
     ("zhao2008-slot", ["geometry.cone_angle=60"], "geometry.cone_angle", "belongs to family 'conical'"),
     ("zhao2008-slot", ["numerics.average_start=3"], "numerics.average_start", "before the end"),
     ("zhao2008-slot", ["numerics.dt_dem=1e-3"], "numerics.dt_dem", "must not exceed numerics.dt_gas"),
