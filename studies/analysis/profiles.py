@@ -215,8 +215,8 @@ def spout_boundary(ds, z: float, criterion: str = "velocity", centre: float = 0.
 
 def _edge(distance, values, level, rising):
     """The spout's edge along one side: first_crossing, or, where the upward stream runs on to the
-    wall (v_z still above the level at the last point with a value: a jet attached to the base), that
-    last point."""
+    last point with a value (the wall inside the bed: a jet attached to the base; where the solids
+    end above it), that last point."""
     found = first_crossing(distance, values, level, rising)
     finite = np.flatnonzero(np.isfinite(values))
     if math.isnan(found) and finite.size and values[finite[-1]] > level:
