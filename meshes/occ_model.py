@@ -81,8 +81,8 @@ def _mirrored_halves(gmsh, surface: int, layout: Layout) -> list[int]:
     """Split the planar ``surface`` along x = 0 between the outline's lowest and highest points on
     the axis and make the left half's mesh the reflection of the right one's; return both halves."""
     occ = gmsh.model.occ
-    on_axis = [z for h, z in layout.outline]
-    axis = occ.addLine(occ.addPoint(*layout.embed(0.0, min(on_axis))), occ.addPoint(*layout.embed(0.0, max(on_axis))))
+    heights = [z for _, z in layout.outline]
+    axis = occ.addLine(occ.addPoint(*layout.embed(0.0, min(heights))), occ.addPoint(*layout.embed(0.0, max(heights))))
     occ.fragment([(2, surface)], [(1, axis)])
     occ.synchronize()
     halves = [tag for _, tag in gmsh.model.getEntities(2)]

@@ -52,12 +52,6 @@ def bed_of_scene(scene) -> dict:
     return dict(zip(BED_KEYS, (particle_count(scene), float(p.diameter), float(p.density), float(h0))))
 
 
-def bed_of_run(run) -> dict:
-    """bed_of_scene of the scene a run was made with."""
-    from ..scene.scene import scene_from_table
-    return bed_of_scene(scene_from_table(run.table))
-
-
 def window_of_run(run) -> tuple:
     """(start, end) of the run's averaging window in s."""
     start, end = (float(v) for v in run.ds.attrs["averaging_window_s"])
@@ -120,12 +114,12 @@ def short_window(window, data) -> list:
     return []
 
 
-def off_axis(run) -> list:
-    """A flag when the spout's centre at H0/2 lies farther from the axis than geometry.inlet_width."""
+def off_axis(run, scene) -> list:
+    """A flag when the spout's centre at H0/2 lies farther from the axis than geometry.inlet_width
+    (``scene``: the one the run was made with)."""
     from . import profiles
-    from ..scene.scene import scene_from_table
     x_c, z = profiles.spout_centre_mid_bed(run.ds)
-    width = getattr(scene_from_table(run.table).geometry, "inlet_width", None)
+    width = getattr(scene.geometry, "inlet_width", None)
     if width is None or not np.isfinite(x_c) or abs(x_c) <= width:
         return []
     return [f"spout off the axis: centre x = {x_c * 1e3:+.1f} mm at z = {z * 1e3:.0f} mm, beyond the "
@@ -134,7 +128,9 @@ def off_axis(run) -> list:
 
 def flags(loaded, data) -> list:
     """One list of flag texts per run (empty when the run is comparable)."""
-    beds = [bed_of_run(r) for r in loaded]
+    from ..scene.scene import scene_from_table
+    scenes = [scene_from_table(r.table) for r in loaded]
+    beds = [bed_of_scene(sc) for sc in scenes]
     windows = [window_of_run(r) for r in loaded]
     out = [[] for _ in loaded]
     columns = [[b[k] for b in beds] for k in BED_KEYS]
@@ -145,7 +141,7 @@ def flags(loaded, data) -> list:
             run_flags += extra
     for k, run in enumerate(loaded):
         out[k] += (against_data(beds[k], data, run.ds.attrs["scene_name"]) + short_window(windows[k], data)
-                   + off_axis(run))
+                   + off_axis(run, scenes[k]))
     return out
 
 

@@ -231,15 +231,16 @@ def spout_diameter(ds, z: float, criterion: str = "velocity", centre: float = 0.
     return right - left
 
 
-def spout_width_mid_bed(ds, criterion: str = "velocity"):
+def spout_width_mid_bed(ds, criterion: str = "velocity", centre: float | None = None):
     """(D_s, z) in m: the spout width (slot) or diameter (conical) at half the static bed height H0
     (studies.outputs.runs.bed_height), one number to set runs side by side (seed 001 section 4.1: the
     spout widens up the bed, so a fixed fraction of the bed rather than a fixed height). Measured out
     from the spout's own centre there (spout_centre; the axis when no solids rise), so that a spout
     standing beside the axis still has its width (up to the wall's last grid point when it leans on
-    it); for a spout over the orifice the edges are those found from the axis."""
+    it); for a spout over the orifice the edges are those found from the axis. ``centre``: that
+    centre when the caller has it (spout_centre_mid_bed)."""
     z = 0.5 * runs.bed_height(ds)
-    centre = spout_centre(ds, z)
+    centre = spout_centre(ds, z) if centre is None else centre
     return spout_diameter(ds, z, criterion, centre if np.isfinite(centre) else 0.0), z
 
 

@@ -140,9 +140,10 @@ def characteristics(ds, data) -> dict:
     (so that studies.analysis.result_jackknife can evaluate them on every delete-one-batch view)."""
     fh = profiles.fountain_height(ds)
     vmax, zmax = profiles.max_spout_velocity(ds)
-    width, z_width = profiles.spout_width_mid_bed(ds)
+    centre = profiles.spout_centre_mid_bed(ds)[0]
+    width, z_width = profiles.spout_width_mid_bed(ds, centre=centre)
     row = {"fountain_height": fh, "max_velocity": vmax, "z_max_velocity": zmax, "spout_width": width,
-           "z_spout_width": z_width, "spout_centre": profiles.spout_centre_mid_bed(ds)[0]}
+           "z_spout_width": z_width, "spout_centre": centre}
     nrmses = []
     for d in data:
         for prof in d.profiles:
