@@ -292,6 +292,15 @@ class Simulation:
     def n(self) -> int:
         return int(self.x.shape[0])
 
+    def plane_wall_loads(self) -> np.ndarray:
+        """(n, 4): the force (N) the plane walls exert on each particle in the present state, x, y, z,
+        and the sum of their normal force magnitudes (kernel plane_wall_loads: the contacts of the last
+        force call, evaluated again; nothing in the state changes)."""
+        out = np.empty((self.x.shape[0], 4))
+        self.k.plane_wall_loads(self.x, self.v, self.w, self.radius, self.mass, self.planes, self.phist, self.pw,
+                                self.dt, out)
+        return out
+
     def kinetic_energy(self, rotational: bool = True) -> float:
         """Total kinetic energy (J): 1/2 sum m v^2 (+ 1/2 sum I w^2)."""
         ke = 0.5 * float(np.sum(self.mass * np.einsum("ij,ij->i", self.v, self.v)))

@@ -301,6 +301,31 @@ def forces(x, v, w, rad, mass, inertia, nbr, nstart, hist, bridge, planes, phist
             fold_halos(i, f, tq, bounds, hlen, hf, ht)
 
 
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
+def plane_wall_loads(x, v, w, rad, mass, planes, phist, pw, dt, out):
+    """out[i] = (F_x, F_y, F_z, F_n): the force the plane walls exert on particle i in its present
+    state (the contacts of chunk_forces, evaluated again with the stored springs, which are not
+    changed) and the sum of their normal force magnitudes (N); zero for a particle touching no plane."""
+    for i in range(x.shape[0]):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out[i, 2] = 0.0
+        out[i, 3] = 0.0
+        ri = rad[i]
+        for p in range(planes.shape[0]):
+            dist = (x[i, 0] - planes[p, 0]) * planes[p, 3] + (x[i, 1] - planes[p, 1]) * planes[p, 4] \
+                + (x[i, 2] - planes[p, 2]) * planes[p, 5]
+            if dist >= ri:
+                continue
+            Fx, Fy, Fz, fn, ftx, fty, ftz, sx, sy, sz = wall_response(phist, i, p, -planes[p, 3], -planes[p, 4],
+                                                                      -planes[p, 5], ri - dist, v, w, ri, mass[i],
+                                                                      pw, dt)
+            out[i, 0] += Fx
+            out[i, 1] += Fy
+            out[i, 2] += Fz
+            out[i, 3] += abs(fn)
+
+
 @dual(error_model="numpy")
 def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
             x, v, w, rad, mass, inertia, nbr, nstart, hist, bridge, planes, phist, pmask,
@@ -381,10 +406,10 @@ def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
 
 
 @njit(cache=True, fastmath=FASTMATH, error_model="numpy", inline="always")
-def wall_contact(h, hi, hk, nx, ny, nz, delta, v, w, ri, mi, ii, pw, dt):
-    """Force and torque on particle hi from a static wall touching it with overlap delta along n
-    (n from the particle centre into the wall); h[hi, hk] is the contact's history row.
-    Wall: infinite mass, R* = r, m* = m. Inlined into the kernel (array arguments)."""
+def wall_response(h, hi, hk, nx, ny, nz, delta, v, w, ri, mi, pw, dt):
+    """respond() of particle hi against a static wall touching it with overlap delta along n
+    (n from the particle centre into the wall) at the velocity of its contact point; h[hi, hk] is
+    the contact's history row (read, not written). Wall: infinite mass, R* = r, m* = m."""
     i = hi
     li = ri - delta
     vx, vy, vz = v[i, 0], v[i, 1], v[i, 2]
@@ -395,8 +420,17 @@ def wall_contact(h, hi, hk, nx, ny, nz, delta, v, w, ri, mi, ii, pw, dt):
     sx, sy, sz = 0.0, 0.0, 0.0
     if FRICTION == 1:
         sx, sy, sz = h[hi, hk, 0], h[hi, hk, 1], h[hi, hk, 2]
-    Fx, Fy, Fz, fn, ftx, fty, ftz, sx, sy, sz = respond(sx, sy, sz, nx, ny, nz, delta, vx, vy, vz,
-                                                       mi, ri, pw, dt)
+    return respond(sx, sy, sz, nx, ny, nz, delta, vx, vy, vz, mi, ri, pw, dt)
+
+
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy", inline="always")
+def wall_contact(h, hi, hk, nx, ny, nz, delta, v, w, ri, mi, ii, pw, dt):
+    """Force and torque on particle hi from a static wall touching it with overlap delta along n
+    (n from the particle centre into the wall); h[hi, hk] is the contact's history row.
+    Wall: infinite mass, R* = r, m* = m. Inlined into the kernel (array arguments)."""
+    i = hi
+    li = ri - delta
+    Fx, Fy, Fz, fn, ftx, fty, ftz, sx, sy, sz = wall_response(h, hi, hk, nx, ny, nz, delta, v, w, ri, mi, pw, dt)
     if FRICTION == 1:
         h[hi, hk, 0] = sx
         h[hi, hk, 1] = sy

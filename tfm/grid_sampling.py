@@ -44,7 +44,12 @@ class GridSampler:
         from scipy.interpolate import NearestNDInterpolator
         from scipy.spatial import Delaunay
 
-        self.points = np.asarray(points, float)[:, :2]
+        points = np.asarray(points, float)[:, :2]
+        # the triangulation of a point set with cocircular points (a mirror-symmetric mesh has many)
+        # depends on the points' order: taken in lexicographic order, it does not depend on how the
+        # points were gathered (one process or several)
+        self.order = np.lexsort((points[:, 1], points[:, 0]))
+        self.points = points[self.order]
         self.shape = (len(z), len(x))
         self.grid = grid_points(x, z)
         self.tri = Delaunay(self.points)
@@ -60,7 +65,7 @@ class GridSampler:
         self.inside = np.ones(self.shape, bool) if inside is None else np.asarray(inside, bool)
 
     def __call__(self, values):
-        values = np.asarray(values, float)
+        values = np.asarray(values, float)[self.order]
         out = np.empty(len(self.grid))
         out[self.hull] = np.einsum("ij,ij->i", values[self.vertices], self.weights)
         out[~self.hull] = values[self.nearest]

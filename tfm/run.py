@@ -45,7 +45,7 @@ from tfm.grid_sampling import sample_on_grid  # noqa: F401 (re-exported)
 from tfm.solids_continuity import outflow_rate_form
 from tfm.solver import TFMSolver
 
-__all__ = ["FAVRE_ALPHA_MIN", "SERIES", "TFMRecorder", "TFMResult", "cell_centres", "checkpoint_path",
+__all__ = ["FAVRE_ALPHA_MIN", "SERIES", "WALL_FIELDS", "TFMRecorder", "TFMResult", "cell_centres", "checkpoint_path",
            "load_checkpoint", "sample_on_grid", "save_checkpoint"]
 
 FAVRE_ALPHA_MIN = 1e-6
@@ -57,6 +57,9 @@ VISCOSITY_FIELDS = ("solids_viscosity_kinetic", "solids_viscosity_artificial", "
 TURBULENCE_FIELDS = ("gas_viscosity_turbulent",)
 """Written only by a run with the k-epsilon gas (coupling.turbulence.gas_model)."""
 """Averaged DG0 viscosities (Pa s) of TFMSolver.viscosity_expressions: physics beside numerics."""
+WALL_FIELDS = ("front_back_wall_shear_z",)
+"""Written only by a run with Johnson-Jackson front and back walls (tfm.front_back_walls): the averaged
+vertical shear (Pa) of each of them on the solids, another of TFMSolver.viscosity_expressions."""
 
 SERIES = ("pressure_drop", "bed_height", "solids_kinetic_energy", "newton_iterations", "cuts",
           "solids_volume", "solids_outflow", "alpha_s_min", "alpha_s_max", "theta_min")
@@ -247,7 +250,7 @@ class TFMRecorder:
         """(plain, Favre) averages of running sums ``sums`` (as ``self.sums``) over the time ``weight``."""
         averages = {k: v / weight for k, v in sums.items()} if sums and weight > 0 else {}
         plain = {k: v for k, v in averages.items() if k in ("alpha_s", "theta", "u_s", "u_g", "p") + VISCOSITY_FIELDS
-                 + TURBULENCE_FIELDS}
+                 + TURBULENCE_FIELDS + WALL_FIELDS}
         return plain, _favre(averages)
 
     def result(self, series, steps=0) -> TFMResult:

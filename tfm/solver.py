@@ -610,7 +610,8 @@ class TFMSolver:
     def viscosity_expressions(self):
         """UFL of the accepted state: the kinetic-collisional solids viscosity, the isotropic
         artificial viscosities of both phases (tfm.coupled_forms.artificial_viscosities) and, with the
-        k-epsilon gas, its eddy viscosity mu_t, in Pa s."""
+        k-epsilon gas, its eddy viscosity mu_t, in Pa s; with Johnson-Jackson front and back walls, the
+        vertical shear each of them exerts on the solids, -c_w u_s,z in Pa (tfm.front_back_walls)."""
         u_g, u_s, _, alpha_s = ufl.split(self.w_n)
         c, cl = self.c, self.params.closures
         a = momentum_fraction(alpha_s)
@@ -623,6 +624,10 @@ class TFMSolver:
             out["gas_viscosity_artificial"] = art["gas"]
         if self.turbulence is not None:
             out["gas_viscosity_turbulent"] = self.turbulence.eddy_viscosity
+        front_back = self._front_back_coefficients()
+        if front_back is not None and front_back[1] is not None:
+            # k_s = 2 c_w / D of both walls over the depth: each wall's shear on the solids is -c_w u_s
+            out["front_back_wall_shear_z"] = -0.5 * self.params.front_back_gap * front_back[1] * u_s[1]
         return out
 
     # ---- state ------------------------------------------------------------------------------

@@ -47,6 +47,11 @@ VARIABLES = {
                                  "momentum (TFM numerics, not physics)", False),
     "gas_viscosity_turbulent": (FIELD, "Pa s", "time-averaged eddy viscosity mu_t (realizable rho_g C_mu k^2/eps) of the "
                                 "gas's k-epsilon model (both models, effect turbulence-k-epsilon)", False),
+    "front_back_wall_shear_z": (FIELD, "Pa", "time-averaged vertical shear stress of each front or back wall of a "
+                                "pseudo-2D slot on the solids (positive upward; CFD-DEM: the contact forces of "
+                                "the beads touching them; TFM: the Johnson-Jackson depth-averaged closure)", False),
+    "front_back_wall_normal_stress": (FIELD, "Pa", "time-averaged normal stress of the solids on each front or back "
+                                      "wall of a pseudo-2D slot (CFD-DEM: the beads' contact forces)", False),
 }
 
 BATCH_FIELDS = ("solids_fraction", "solids_velocity_x", "solids_velocity_z", "granular_temperature",

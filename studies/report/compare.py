@@ -11,6 +11,7 @@ Runs of one bed (TFM and CFD-DEM, any meshes) against each other and against mea
 | radial-speed.png | \\|v\\| across the bed at measured heights (speeds measured, yue2020) | Yue et al. 2020 |
 | mesh.png | alpha_s and v_z on the axis for each mesh ratio, per model (when meshes differ) | seed 001 Fig. 6 |
 | granular-temperature.png | Theta on the axis (runs that carry it) | seed 001 Fig. 13 |
+| front-back-walls.png | the front and back walls' shear on the solids, on the axis and at H0/2 | - |
 | cost-error.png | each error against wall time per simulated second, one panel each, Pareto fronts | - |
 | table.csv, table.md | model, mesh ratio, cells, particles, wall time per simulated second, | seed 001 |
 | | errors, fountain height, maximum velocity, each with its standard error | section 4 |
@@ -504,6 +505,29 @@ def theta_figure(loaded, labels):
                                          "(seed 001 Fig. 13 shows its field for the TFM).")}
 
 
+def wall_figure(loaded, labels):
+    """front-back-walls.png: the vertical shear of each front or back wall on the solids, on the axis
+    and across the bed at half the static bed height, for the runs that carry it (pseudo-2D slots)."""
+    axis = Panel("front/back wall shear on the solids, axis", "z [cm]", "tau_z [Pa]", zero_line=True)
+    across = Panel("front/back wall shear on the solids at H0/2", "x [cm]", "tau_z [Pa]", zero_line=True)
+    name = "front_back_wall_shear_z"
+    for k, (run, lab) in enumerate(zip(loaded, labels)):
+        if name not in run.ds:
+            continue
+        prof = profiles.on_axis(run.ds, name)
+        axis.lines.append(Series(lab, prof["z"] * 100, prof.values, k, band=_band(run.ds, name)))
+        z = 0.5 * runs.bed_height(run.ds)
+        row = profiles.at_height(run.ds, name, z)
+        across.lines.append(Series(lab, row["x"] * 100, row.values, k, band=_band(run.ds, name, z)))
+    if not axis.lines:
+        return {}
+    return {"front-back-walls.png": (figures.panels([axis, across]), "Vertical shear of each front or back wall "
+                                     "on the solids (positive upward): CFD-DEM from the beads' contact forces on "
+                                     "those walls, TFM from its depth-averaged Johnson-Jackson closure; negative "
+                                     "where the walls hold rising solids back, positive where they carry the "
+                                     "weight of the sinking annulus." + BAND_NOTE)}
+
+
 def cost_figure(labels, rows):
     """cost-error.png: one panel per error measure, each run at (wall time per simulated second,
     |error|), runs without that error left out of that panel, its Pareto front marked."""
@@ -553,7 +577,8 @@ def build(loaded, data, heights, command="", warn=None):
     for line in warnings:
         (warn or (lambda _: None))(line)
     figs = {**axial_figures(loaded, labels, data), **radial_figures(loaded, labels, data, heights),
-            **mesh_figure(loaded, labels), **theta_figure(loaded, labels), **cost_figure(labels, rows),
+            **mesh_figure(loaded, labels), **theta_figure(loaded, labels), **wall_figure(loaded, labels),
+            **cost_figure(labels, rows),
             **fields_figures(loaded, labels)}
     out = {name: figures.png_bytes(fig) for name, (fig, _) in figs.items()}
     cols = table_columns(data)

@@ -7,6 +7,14 @@ sample (one per gas step) the particles are binned by centre:
     u_s(bin)     = sum m_p v_p / sum m_p                          mass-weighted velocity
     Theta(bin)   = 1/3 [sum m_p |v_p|^2 / sum m_p - |u_s(bin)|^2]  granular temperature
 
+With plane front and back walls (a pseudo-2D slot) each sample also bins the load of those walls on
+the particles (dem.engine.Simulation.plane_wall_loads), per wall and unit area of it:
+
+    tau_z(bin)   = sum F_z,walls / (2 h^2)         vertical shear of each wall on the solids (Pa)
+    sigma_n(bin) = sum |F_n,walls| / (2 h^2)       normal stress on each wall (Pa)
+
+the depth-averaged wall load the TFM's front/back closure (tfm.front_back_walls) stands for.
+
 Theta is the kinetic granular temperature of kinetic theory, 1/3 <|C|^2> with C = v - u_s the
 peculiar velocity (Gidaspow 1994, Eq. 8.6), taken over the particles in a bin at one instant, so
 that it measures the fluctuation about the local mean, not the unsteadiness of the mean flow;
@@ -48,6 +56,21 @@ def bin_sums(x, v, volume, mass, x0, z0, h, nx, nz, out):
 
 
 @njit(cache=True)
+def bin_loads(x, loads, x0, z0, h, nx, nz, out):
+    """out (nz*nx, 2): per bin sum of the walls' vertical force F_z and of their normal force magnitudes
+    (loads as dem.engine.Simulation.plane_wall_loads: columns 2 and 3)."""
+    out[:] = 0.0
+    for p in range(x.shape[0]):
+        if loads[p, 3] == 0.0:
+            continue
+        b = _bin_index(x[p, 0], x[p, 2], x0, z0, h, nx, nz)
+        if b < 0:
+            continue
+        out[b, 0] += loads[p, 2]
+        out[b, 1] += loads[p, 3]
+
+
+@njit(cache=True)
 def accumulate(sums, weight, min_particles, acc):
     """acc (nbins, 6) += weight x [sum V, sum m, sum m v_x, sum m v_z, m Theta, m (Theta bins)]."""
     for b in range(sums.shape[0]):
@@ -66,30 +89,38 @@ def accumulate(sums, weight, min_particles, acc):
 class ParticleAverager:
     """Time averages of the particle fields on the grid x (nx,), z (nz,) of spacing h."""
 
-    def __init__(self, x, z, depth, min_particles=3):
+    def __init__(self, x, z, depth, min_particles=3, wall_loads=False):
         self.x, self.z = np.asarray(x, float), np.asarray(z, float)
         self.h = float(self.x[1] - self.x[0]) if self.x.size > 1 else float(self.z[1] - self.z[0])
         self.x0, self.z0 = self.x[0] - 0.5 * self.h, self.z[0] - 0.5 * self.h
         self.nx, self.nz = self.x.size, self.z.size
         self.bin_volume = self.h * self.h * depth
         self.min_particles = float(min_particles)
+        self.wall_loads = bool(wall_loads)
         self.sums = np.zeros((self.nx * self.nz, 7))
-        self.acc = np.zeros((self.nx * self.nz, 6))
+        self.load_sums = np.zeros((self.nx * self.nz, 2))
+        self.acc = np.zeros((self.nx * self.nz, 8 if self.wall_loads else 6))
         self.weight = 0.0
 
-    def sample(self, x, v, volume, mass):
-        """Bin one instant; returns the instantaneous solids fraction (nz, nx)."""
+    def sample(self, x, v, volume, mass, loads=None):
+        """Bin one instant (with ``loads``, the front and back walls' load on each particle, when the
+        averager keeps wall loads); returns the instantaneous solids fraction (nz, nx)."""
         bin_sums(x, v, volume, mass, self.x0, self.z0, self.h, self.nx, self.nz, self.sums)
+        if self.wall_loads:
+            bin_loads(x, loads, self.x0, self.z0, self.h, self.nx, self.nz, self.load_sums)
         return self.sums[:, 0].reshape(self.nz, self.nx) / self.bin_volume
 
     def add(self, weight):
         """Add the last sample with weight (s) to the time average."""
         accumulate(self.sums, float(weight), self.min_particles, self.acc)
+        if self.wall_loads:
+            self.acc[:, 6:8] += float(weight) * self.load_sums
         self.weight += float(weight)
 
     def fields(self):
-        """Time-averaged solids fraction, solids velocity x/z, Theta, as (nz, nx) arrays (NaN where
-        no particle ever was, for velocities and Theta)."""
+        """Time-averaged solids fraction, solids velocity x/z, Theta (and the front and back walls'
+        shear and normal stress when kept), as (nz, nx) arrays (NaN where no particle ever was, for
+        all but the solids fraction)."""
         return self.fields_of(self.acc, self.weight)
 
     def fields_of(self, a, w):
@@ -99,14 +130,23 @@ class ParticleAverager:
             alpha = a[:, 0] / (w * self.bin_volume)
             m = np.where(a[:, 1] > 0, a[:, 1], np.nan)
             theta = np.where(a[:, 5] > 0, a[:, 4] / np.where(a[:, 5] > 0, a[:, 5], 1.0), np.nan)
-            return {"solids_fraction": alpha.reshape(shape), "solids_velocity_x": (a[:, 2] / m).reshape(shape),
-                    "solids_velocity_z": (a[:, 3] / m).reshape(shape), "granular_temperature": theta.reshape(shape)}
+            out = {"solids_fraction": alpha.reshape(shape), "solids_velocity_x": (a[:, 2] / m).reshape(shape),
+                   "solids_velocity_z": (a[:, 3] / m).reshape(shape), "granular_temperature": theta.reshape(shape)}
+            if a.shape[1] > 6:   # per wall and unit area of it; NaN where no particle ever was
+                area = w * 2.0 * self.h * self.h
+                held = np.isfinite(m)
+                out["front_back_wall_shear_z"] = np.where(held, a[:, 6] / area, np.nan).reshape(shape)
+                out["front_back_wall_normal_stress"] = np.where(held, a[:, 7] / area, np.nan).reshape(shape)
+            return out
 
     def state(self):
         return {"acc": self.acc.copy(), "weight": np.float64(self.weight)}
 
     def load(self, state):
-        self.acc[:] = state["acc"]
+        """Running sums of a checkpoint; one written before the wall loads were kept gives NaN loads."""
+        acc = np.asarray(state["acc"])
+        self.acc[:, :acc.shape[1]] = acc[:, :self.acc.shape[1]]
+        self.acc[:, acc.shape[1]:] = np.nan
         self.weight = float(state["weight"])
 
 

@@ -222,7 +222,8 @@ class CfdDemRun:
         loop = self.loop = CfdDem(bundle.mesh, bundle.facet_tags, self.params, sim)
         self.cells = loop.n_cells
         self.x_grid, self.z_grid = results.averaging_grid(scene)
-        self.parts = ParticleAverager(self.x_grid, self.z_grid, scene.geometry.depth)
+        self.parts = ParticleAverager(self.x_grid, self.z_grid, scene.geometry.depth,
+                                      wall_loads=sim.planes.shape[0] > 0)
         self.gas_avg = GasAverager(loop, self.x_grid, self.z_grid)
         self.inlet_p = _InletPressure(loop.gas, bundle.facet_tags)
         extra = load_extra(start) if restart is not None else {}
@@ -273,7 +274,8 @@ class CfdDemRun:
     def sample(self):
         from .particle_averages import bed_height
         sim, o = self.sim, self.scene.outputs
-        self._alpha = self.parts.sample(sim.x, sim.v, 4.0 / 3.0 * math.pi * sim.radius ** 3, sim.mass)
+        loads = sim.plane_wall_loads() if self.parts.wall_loads else None
+        self._alpha = self.parts.sample(sim.x, sim.v, 4.0 / 3.0 * math.pi * sim.radius ** 3, sim.mass, loads)
         return (self.inlet_p(), bed_height(self._alpha, self.z_grid, self.scene.particles.static_fraction,
                                            o.grid_spacing), sim.kinetic_energy(rotational=False))
 

@@ -183,7 +183,7 @@ class TFMRun:
 
     def fields_of(self, sums):
         """The schema's fields on the averaging grid of running sums ``sums`` (as ``sums()``)."""
-        from tfm.run import TURBULENCE_FIELDS, VISCOSITY_FIELDS
+        from tfm.run import TURBULENCE_FIELDS, VISCOSITY_FIELDS, WALL_FIELDS
         from tfm.grid_sampling import GridSampler
         plain, favre = self.recorder.averages_of({k[4:]: v for k, v in sums.items() if k.startswith("sum.")},
                                                  float(sums["weight"]))
@@ -215,7 +215,7 @@ class TFMRun:
         }
         fields.update({name: cells_of(plain[name]) if name in plain else np.zeros_like(fields["solids_fraction"])
                        for name in VISCOSITY_FIELDS})   # a phase without artificial viscosity has 0
-        fields.update({name: cells_of(plain[name]) for name in TURBULENCE_FIELDS if name in plain})
+        fields.update({name: cells_of(plain[name]) for name in TURBULENCE_FIELDS + WALL_FIELDS if name in plain})
         return fields
 
     def result(self, series, fields):

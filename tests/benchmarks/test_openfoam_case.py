@@ -267,10 +267,23 @@ def test_the_run_is_read_back_into_the_results_schema(five_steps, tmp_path):
 
 
 def test_the_scenes_own_gmsh_mesh_reads_back_as_the_tfms_triangles():
+    """The peer's section is the mesh the TFM runs on (studies.scene.meshing), cell for cell, with the
+    scene's inlet facets, two faces (front and back) per cell."""
     from benchmarks.openfoam.section import scene_section
-    s = scene_section(scene())
-    assert len(s.cells) == 2444 and all(len(c) == 3 for c in s.cells) and np.all(s.areas > 0)
-    assert len(s.edges["inlet"]) == 3 and polymesh.build(s, 0.015)[4][-1][2] == 2 * 2444
+    import ufl
+    from meshes import tags
+    from meshes.build import build_mesh
+    from studies.scene.meshing import geometry_of, mesh_spec_of
+    sc = scene()
+    bundle = build_mesh(geometry_of(sc), mesh_spec_of(sc))
+    cells = bundle.mesh.topology.index_map(2).size_global
+    inlet = len(bundle.facet_tags.find(tags.INLET))
+    s = scene_section(sc)
+    assert len(s.cells) == cells and all(len(c) == 3 for c in s.cells) and np.all(s.areas > 0)
+    assert len(s.edges["inlet"]) == inlet and polymesh.build(s, 0.015)[4][-1][2] == 2 * cells
+    from dolfinx import fem
+    area = fem.assemble_scalar(fem.form(fem.Constant(bundle.mesh, 1.0) * ufl.dx(domain=bundle.mesh)))
+    assert np.isclose(s.areas.sum(), area, rtol=1e-12)
 
 
 def test_a_finished_run_of_another_end_is_refused_not_reused(tmp_path):

@@ -532,3 +532,18 @@ def test_front_and_back_walls_of_the_momentum_balance(walled_strips, wall, alpha
     expected = 2.0 * WALL_SHEARS[wall](alpha_s, theta, 0.5) / DEPTH
     print(f"\n{wall}, alpha_s {alpha_s}: k_s {got:.10e} kg/m3/s, expected {expected:.10e}")
     assert got == pytest.approx(expected, rel=1e-10)
+
+
+@pytest.mark.parametrize("wall, alpha_s, theta", WALL_STATES)
+def test_the_written_front_and_back_wall_shear_is_the_closures(walled_strips, wall, alpha_s, theta):
+    """result.nc's front_back_wall_shear_z of the TFM (TFMSolver.viscosity_expressions): each wall's
+    vertical shear on solids rising at 0.5 m/s, -c_w u_s,z with c_w of Johnson & Jackson (1987) (a
+    constant specularity or Li & Benyahia's), the value the CFD-DEM's bead contacts are set beside."""
+    bundle, solver = walled_strips(wall, True)
+    set_state(solver, alpha_s, lambda x: (0.0 * x[0], 0.5 + 0.0 * x[0]))
+    _uniform_theta(solver, theta)
+    shear = solver.viscosity_expressions()["front_back_wall_shear_z"]
+    got = integral(shear, bundle.mesh) / (bundle.width * bundle.height)
+    expected = -WALL_SHEARS[wall](alpha_s, theta, 0.5) * 0.5
+    print(f"\n{wall}, alpha_s {alpha_s}: wall shear {got:.10e} Pa, expected {expected:.10e}")
+    assert got == pytest.approx(expected, rel=1e-10)

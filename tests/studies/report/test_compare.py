@@ -186,3 +186,24 @@ def test_cost_figure_has_one_panel_per_error(monkeypatch):
     fountain, velocity = seen["panels"]
     assert (fountain.runs, fountain.errors, fountain.front) == ([0, 1, 2], [0.5, 0.2, 0.1], [0, 1, 2])
     assert (velocity.runs, velocity.errors, velocity.front) == ([0, 1], [0.1, 0.3], [0])
+
+
+def test_the_front_and_back_walls_shear_is_drawn_for_the_runs_that_carry_it(tmp_path):
+    """A run with front_back_wall_shear_z (-20 Pa where the solids rise, +40 Pa elsewhere) gets the
+    figure front-back-walls.png: on the axis the -20 Pa, at H0/2 both signs; without the field, none."""
+    with_walls = synthetic_result(model="dem")
+    rising = with_walls["solids_velocity_z"].values > 0
+    shear = np.where(rising, -20.0, 40.0)
+    with_walls["front_back_wall_shear_z"] = (("z", "x"), shear, {"units": "Pa", "long_name": "wall shear"})
+    a = write_run(tmp_path / "walls", with_walls)
+    b = write_run(tmp_path / "plain", synthetic_result(model="tfm"))
+    figs = compare.wall_figure([runs.load_run(a), runs.load_run(b)], ["dem", "tfm"])
+    (fig, caption), = figs.values()
+    assert list(figs) == ["front-back-walls.png"] and "Johnson-Jackson" in caption
+    axis, across = fig.axes[:2]
+    (on_axis,) = [ln for ln in axis.get_lines() if ln.get_label() == "dem"]
+    (mid_bed,) = [ln for ln in across.get_lines() if ln.get_label() == "dem"]
+    rising_on_axis = profiles.on_axis(with_walls, "solids_velocity_z").values > 0
+    assert np.allclose(np.asarray(on_axis.get_ydata())[rising_on_axis], -20.0)
+    assert {-20.0, 40.0} <= set(np.round(np.asarray(mid_bed.get_ydata(), float), 9))
+    assert compare.wall_figure([runs.load_run(b)], ["tfm"]) == {}

@@ -8,12 +8,12 @@ import pytest
 from studies.cli import main
 from studies.outputs.results import read_result
 
-# numerics.cfl = 2: this coarse bed's jet reaches a gas CFL of 1.8 at dt_gas = 1e-4 s in its first 4 ms, so
-# under the default bound of 1 some gas steps would be cut (tests/studies/runs/test_run_dem_cfl.py); these
-# tests keep the fixed step
+# numerics.cfl = 3: this coarse bed's jet reaches a gas CFL of 1.84 at dt_gas = 1e-4 s in its first 4 ms, so
+# under the default bound of 1 (or 2, with the step's 0.9 margin) some gas steps would be cut
+# (tests/studies/runs/test_run_dem_cfl.py); these tests keep the fixed step
 SMALL = ["--set", "particles.count=400", "--set", "numerics.mesh_ratio=8", "--set", "numerics.average_start=0",
          "--set", "outputs.checkpoint_interval=0.002", "--set", "outputs.snapshot_interval=0.002",
-         "--set", "numerics.cfl=2"]
+         "--set", "numerics.cfl=3"]
 
 
 def _run(out, end, *extra):

@@ -40,14 +40,14 @@ def test_substeps_by_hand():
 
 
 def test_the_gas_step_is_cut_to_keep_the_bound(settled, tmp_path):
-    """numerics.dt_gas = 1e-3 s (40 DEM steps of 2.5e-5 s) under numerics.cfl = 0.5: every gas step
-    keeps CFL <= 0.5 (max_gas_cfl), some span fewer than 40 DEM steps, each a whole number of
+    """numerics.dt_gas = 1e-3 s (40 DEM steps of 2.5e-5 s) under numerics.cfl = 1: every gas step
+    keeps CFL <= 1 (max_gas_cfl), some span fewer than 40 DEM steps, each a whole number of
     them, and the 10 ms are all simulated (400,000 particle-steps)."""
     out = tmp_path / "cut"
-    assert _run(out, settled, "--set", "numerics.dt_gas=1e-3", "--set", "numerics.cfl=0.5",
+    assert _run(out, settled, "--set", "numerics.dt_gas=1e-3", "--set", "numerics.cfl=1",
                 "--set", "numerics.end_time=0.01") == 0
     rec = json.loads((out / "run.json").read_text())
-    assert rec["cfl_bound"] == 0.5 and 0.0 < rec["max_gas_cfl"] <= 0.5
+    assert rec["cfl_bound"] == 1.0 and 0.0 < rec["max_gas_cfl"] <= 1.0
     assert rec["substeps"] == 40 and 1 <= rec["substeps_range"][0] < 40
     dt = np.diff(read_result(out / "result.nc")["time"].values)
     assert np.allclose(dt / 2.5e-5, np.round(dt / 2.5e-5)) and dt.min() < 1e-3 - 1e-12

@@ -51,8 +51,9 @@ def straight(tmp_path_factory):
 def test_tiny_run_writes_the_results_schema(straight, capsys):
     ds = read_result(straight / "result.nc")
     assert ds.attrs["model"] == "tfm" and ds.attrs["scene_name"] == "zhao2008-slot"
-    for name in VARIABLES:          # granular_temperature and the scene's k-epsilon gas's mu_t included
-        assert name in ds, name
+    for name in VARIABLES:          # granular_temperature, the k-epsilon gas's mu_t, the front/back walls' shear
+        if not name.startswith("front_back_wall_normal_stress"):   # the CFD-DEM's beads' contacts only
+            assert name in ds, name
     assert ds["time"].values[-1] == pytest.approx(0.003)
     dp = ds["pressure_drop"].values
     assert np.all(np.isfinite(dp)) and np.all(dp > 0)
@@ -125,7 +126,7 @@ def test_solver_failure_keeps_the_checkpoint(tmp_path, monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("args, status, words", [
-    (ALGEBRAIC + ["--set", "geometry.kind=3d"], 3, ("geometry.kind", "planar 2D")),
+    (ALGEBRAIC + ["--set", "geometry.kind=3d", "--set", "numerics.mirror_mesh=false"], 3, ("geometry.kind", "planar 2D")),
     (ALGEBRAIC + ["--set", "numerics.end_time=0.5", "--set", "numerics.average_start=1.0"], 2,
      ("numerics.average_start",)),
     (ALGEBRAIC + ["--set", "numerics.tfm_initial_fraction=0.7"], 2, ("numerics.tfm_initial_fraction",)),
