@@ -21,8 +21,9 @@ patched below the packing limit with a ramped jet (docs/tfm.md, "The packed star
 
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[2] / "docs" / "runs"
-REFERENCE_RUNS = ("zhao2008-slot-tfm-k-epsilon/kewf-d4", "zhao2008-slot-dem-k-epsilon/kewf-d4")
-"""The committed runs of the scene as shipped (the k-epsilon gas with wall functions), one per model."""
+REFERENCE_RUNS = ("zhao2008-slot-reference/tfm", "zhao2008-slot-reference/dem")
+"""The committed runs of the scene as shipped (the k-epsilon gas with wall functions on the mirror-symmetric
+mesh), one per model."""
 REFERENCE_HEADING = "The real answer: the committed reference runs of zhao2008-slot (docs/runs)"
 REFERENCE_NOTE = ("The demo above is coarse and short, so its errors say nothing about the models. These are the "
                   "full runs of the shipped scene committed with the project (their commands are in "

@@ -2,7 +2,7 @@
 installed by `make test` through the Makefile's APT_PKGS) in a 1280 x 800 window.
 
 Two pages: the demo's (a `spoutbed compare` of synthetic CFD-DEM and TFM runs, tests/studies/
-synthetic_bed.py, then the committed reference comparison docs/runs/zhao2008-slot-compare in a part
+synthetic_bed.py, then the committed reference comparison docs/runs/zhao2008-slot-reference/compare in a part
 of its own, as `spoutbed demo` writes it) and the reference comparison alone. A copy of each page
 gets a script that, once every image has loaded, writes the boxes of the headings, figures and
 tables (getBoundingClientRect, CSS px from the top of the page) into the DOM; `chromium --dump-dom`
@@ -25,7 +25,7 @@ from studies.report import demo
 from studies.report.report import DIGITS, KEY_TABLES, report
 
 WIDTH, HEIGHT = 1280, 800
-REFERENCE = demo.REFERENCE / "zhao2008-slot-compare-k-epsilon"
+REFERENCE = demo.REFERENCE / "zhao2008-slot-reference" / "compare"
 
 PROBE = """<script>
 window.addEventListener("load", function () {
