@@ -22,7 +22,8 @@ REFACTOR_AFTER iterations or stopped short of KRYLOV_RTOL (its correction is sti
 search judges it). A step that fails with old factorisations is retried once at the same dt with a
 new factorisation at every Newton iterate (the scheme without reuse) before dt is cut. A step is
 rejected and retried from the saved state with dt/2 when Newton fails (or the factorisation), when a
-field is not finite, or when alpha_s < -BOUND_TOL or alpha_s > alpha_max + OVERPACK_TOL; dt grows back
+field is not finite, when alpha_s < -BOUND_TOL or alpha_s > alpha_max + OVERPACK_TOL, or when the solids
+move faster than anything can drive them (SOLIDS_SPEED_FACTOR); dt grows back
 (x2 after GROW_AFTER accepted steps) up to params.time.dt. Below params.time.dt_min the solver
 raises TFMStepError and keeps the last accepted state: unconverged fields are never returned. A
 step starts at most at the gas Courant number params.time.cfl_max (``_courant_limited``). An
@@ -60,6 +61,7 @@ sink p_s div u_s of the granular energy) grows as dt / h^2 (docs/verification.md
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,6 +102,16 @@ OVERPACK_TOL = 1e-3
 """A step whose alpha_s exceeds alpha_max by more than this is rejected (dt cut). The packing limit is
 held by the soft bound of tfm.closures.frictional_stress.packing_pressure (1e5 Pa at this excess, the
 weight of a glass bed 7 m deep), so this is a safeguard, not what holds the bed."""
+
+SOLIDS_SPEED_FACTOR = 2.0
+"""A step whose solids move faster than this times the fastest speed anything in the bed can give them
+(the fastest gas of the old or the trial state, or free fall over the mesh's height, sqrt(2 g H)) is
+rejected (dt cut): drag and gravity cannot drive solids beyond those, so such a state is a spurious root
+of the Newton iteration, not a solution. Seen: zhao2008-slot with Li & Benyahia's walls at mu_w = 0.2,
+where the spout breaking through its bed's surface was accepted at t = 0.312 s with 2,467 m/s at one
+node beside gas of 50 m/s, and the next step failed at the floor dt (SNES reason -6). With this bound
+that run stops one step earlier, at the floor dt, saying so; it does not carry the run through (a
+fifth of the scene's step does)."""
 
 GROW_AFTER = 5
 """Accepted steps in a row after which a cut dt is doubled again (up to params.time.dt)."""
@@ -373,6 +385,11 @@ class TFMSolver:
             self._theta_expr = fem.Expression(self._algebraic_theta(),
                                               self.theta.function_space.element.interpolation_points())
         Q_alpha, self._alpha_dofs = self.W.sub(3).collapse()
+        self._velocity_dofs = [self.W.sub(k).collapse()[1] for k in (GAS_VELOCITY, SOLIDS_VELOCITY)]
+        heights = mesh.geometry.x[:, 1]
+        height = (mesh.comm.allreduce(float(heights.max()), op=MPI.MAX)
+                  - mesh.comm.allreduce(float(heights.min()), op=MPI.MIN))
+        self._free_fall_speed = math.sqrt(2.0 * params.gravity * height)
         self._courant = fem.Function(Q_alpha)
         self._courant_expr = fem.Expression(
             ufl.sqrt(ufl.inner(ufl.split(self.w_n)[0], ufl.split(self.w_n)[0])) / ufl.CellDiameter(mesh),
@@ -772,7 +789,22 @@ class TFMSolver:
         a_max = self.params.particles.alpha_max
         if lo < -BOUND_TOL or hi > a_max + OVERPACK_TOL:
             return f"alpha_s in [{lo:.3e}, {hi:.12f}] outside [0, {a_max}]"
+        solids, bound = self._solids_speed_and_bound()
+        if solids > bound:
+            return f"solids at {solids:.4g} m/s, beyond {SOLIDS_SPEED_FACTOR:g} x the fastest gas or free fall ({bound:.4g} m/s)"
         return None
+
+    def _solids_speed_and_bound(self):
+        """(max |u_s| of the trial state, SOLIDS_SPEED_FACTOR x max(max |u_g| old and trial, sqrt(2 g H))), m/s."""
+        comm, dim = self.mesh.comm, self.mesh.geometry.dim
+
+        def fastest(array, dofs):
+            v = array[dofs].reshape(-1, dim)
+            return comm.allreduce(float(np.sqrt((v * v).sum(axis=1)).max(initial=0.0)), op=MPI.MAX)
+
+        gas, solids = self._velocity_dofs
+        drive = max(fastest(self.w.x.array, gas), fastest(self.w_n.x.array, gas), self._free_fall_speed)
+        return fastest(self.w.x.array, solids), SOLIDS_SPEED_FACTOR * drive
 
     def step(self) -> StepReport:
         """Advance one step of (at most) the current dt; cut dt and retry on failure (module docstring)."""

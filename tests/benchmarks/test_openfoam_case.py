@@ -139,15 +139,18 @@ def test_closures_of_zhao2008_slot_map_to_v1912_models():
             kt["frictionalStressModel"]) == ("Syamlal", "Syamlal", "SinclairJackson", "Lun", "JohnsonJacksonSchaeffer")
     assert kt["alphaMax"] == 0.65 and kt["alphaMinFriction"] == 0.5 and kt["e"] == 0.9 and kt["equilibrium"] is False
     assert kt["JohnsonJacksonSchaefferCoeffs"]["phi"] == 28.5
-    wall = closures.solids_wall(params)
-    assert wall["U"] == {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": 0.4}
+    wall = closures.solids_wall(params)   # the scene's Li & Benyahia wall, mu_w 0.5: its zero-slip value (below)
+    assert wall["U"] == {"type": "JohnsonJacksonParticleSlip",
+                         "specularityCoefficient": li_benyahia_phi0(3.5 * 0.5 * (1.0 + 0.9))}
     assert wall["Theta"]["restitutionCoefficient"] == 0.9
+    constant = closures.params_of(scene("effects.wall-johnson-jackson-li-benyahia=off", "effects.wall-johnson-jackson=on"))
+    assert closures.solids_wall(constant)["U"] == {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": 0.4}
 
 
 def test_a_li_benyahia_wall_becomes_its_zero_slip_specularity():
     """v1912's specularity is constant: a Li & Benyahia wall (mu_w 0.2, e_w 0.9) is given its phi_0 (the
     fit itself is checked in tests/tfm against the paper's formula), and the departure is listed."""
-    sc = scene("effects.wall-johnson-jackson=off", "effects.wall-johnson-jackson-li-benyahia=on")
+    sc = scene("effects.wall-johnson-jackson-li-benyahia.friction_wall=0.2")
     params = closures.params_of(sc)
     phi0 = li_benyahia_phi0(3.5 * 0.2 * (1.0 + 0.9))
     assert closures.solids_wall(params)["U"] == {"type": "JohnsonJacksonParticleSlip", "specularityCoefficient": phi0}

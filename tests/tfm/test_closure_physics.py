@@ -247,7 +247,8 @@ def energy_balance(a, shear, compression=0.0, slip=0.0, algebraic=False):
 def test_the_closures_here_are_those_of_the_shipped_scene():
     """zhao2008-slot runs the closures whose formulas are written above, with these constants
     (transported Theta, Syamlal conductivity, Gidaspow drag, Lun g0/p_s/lambda_s, Syamlal-O'Brien mu_s,
-    Schaeffer viscosity on a Johnson-Jackson or based-ktgf frictional pressure, Johnson-Jackson wall)."""
+    Schaeffer viscosity on a Johnson-Jackson or based-ktgf frictional pressure, Johnson-Jackson walls
+    with Li & Benyahia's specularity)."""
     c = SCENE.closures
     assert c.granular_temperature == GranularTemperaturePDE(conductivity="syamlal")
     assert (c.drag, c.radial_distribution, c.solids_pressure, c.granular_viscosity, c.bulk_viscosity) == (
@@ -261,7 +262,8 @@ def test_the_closures_here_are_those_of_the_shipped_scene():
     assert fp.friction_packing_limit == ALPHA_FR
     if fp.effect == "frictional-pressure":
         assert (fp.Fr, fp.n, fp.p) == (FR, N_FR, P_FR)
-    assert SCENE.solids_wall == SCENE_JJ
+    # Li & Benyahia's frictional wall at the beads' sticking friction mu_stick = 0.5 of seed 001 Table 3
+    assert SCENE.solids_wall == WallJohnsonJacksonLiBenyahia(friction_wall=0.5, restitution_wall=E_WALL)
     assert SCENE.particles == Particles(d=D_P, rho_s=RHO_S, e_ss=E_SS, alpha_max=ALPHA_MAX)
     assert SCENE.gas == Gas(rho_g=RHO_G, mu_g=MU_G)
     assert SCENE.front_back_gap == DEPTH

@@ -19,7 +19,7 @@ from rectangles import rectangle_bundle
 from tfm.params import (Closures, GranularTemperatureAlgebraic, GranularTemperaturePDE, Inlet, TFMParams,
                         TimeStepping, WallNoSlip)
 from tfm.run import TFMRecorder, load_checkpoint, sample_on_grid, save_checkpoint
-from tfm.solver import BOUND_TOL, TFMSolver, TFMStepError
+from tfm.solver import BOUND_TOL, SOLIDS_SPEED_FACTOR, TFMSolver, TFMStepError
 
 ALGEBRAIC = Closures(granular_temperature=GranularTemperatureAlgebraic())
 TRANSPORTED = Closures(granular_temperature=GranularTemperaturePDE())
@@ -68,6 +68,21 @@ def test_step_failure_raises_with_state_kept(box):
         solver.step()
     assert solver.t == 0.0
     np.testing.assert_array_equal(solver.w_n.x.array, before)
+
+
+def test_solids_faster_than_anything_drives_them_are_rejected(box):
+    """A trial state whose solids outrun SOLIDS_SPEED_FACTOR times the fastest gas and the free fall over
+    the box (sqrt(2 g 0.06 m) = 1.085 m/s, the gas at rest) is refused as a step's result; just below, not."""
+    solver = TFMSolver(box.mesh, box.facet_tags, settling_params())
+    solver.patch_bed()
+    bound = SOLIDS_SPEED_FACTOR * (2.0 * 9.81 * 0.06) ** 0.5
+    solids = solver._velocity_dofs[1]
+    solver.w.x.array[:] = solver.w_n.x.array
+    solver.w.x.array[solids[1::2]] = 0.999 * bound
+    assert solver._bounds_violation() is None
+    solver.w.x.array[solids[1::2]] = 1.001 * bound
+    why = solver._bounds_violation()
+    assert why is not None and "beyond 2 x the fastest gas or free fall (2.17 m/s)" in why
 
 
 def test_run_series_averages_and_restart(tmp_path):
