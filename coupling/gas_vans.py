@@ -14,7 +14,7 @@ beta already divided by eps (coupling.momentum_exchange). beta (DG0, kg/m3/s) an
 (DG0 vector) are the cell sums of the particles' drag coefficients (semi-implicit drag: beta u
 in the matrix, beta u_s explicit).
 
-Fractional step (incremental pressure correction, IPCS), with A = rho eps/dt + beta:
+Fractional step (incremental pressure correction, IPCS), with A = rho eps/dt + beta (+ eps k, below):
 1. predictor u*: the momentum equation with p^n, convection linearised on u^n, SUPG on P1/P2;
 2. pressure increment phi: div(eps c_p/A grad phi) = div(eps u*) + (eps^{n+1} - eps^n)/dt,
    phi = 0 at the outlet, d phi/dn = 0 elsewhere; div(eps u*) is integrated by parts so that a
@@ -35,6 +35,11 @@ Turbulence (GasParams.turbulence, effect turbulence-k-epsilon; off by default an
 the k-epsilon model of coupling.turbulence.gas_model with the gas fraction eps and the exchange
 coefficient beta, advanced after each step with its u^{n+1}; its cellwise eddy viscosity mu_t joins
 mu in tau (mu -> mu + mu_t) and in the viscous term of the SUPG parameter, lagged by one step.
+
+Front and back walls (GasParams.front_back_gas; off by default and then not built): the depth-averaged
+friction of the two walls of the pseudo-2D bed, depth D apart, -eps k(|u^n|) u with k of
+coupling.closures.front_back_gas (12 mu/D^2 laminar, Dean's channel friction turbulent), the same
+closure as the TFM's gas; implicit in u beside the drag (in A as well: A = rho eps/dt + beta + eps k).
 """
 from __future__ import annotations
 
@@ -49,6 +54,8 @@ from mpi4py import MPI
 from petsc4py import PETSc
 
 from coupling.boundary.inlet_schedule import inlet_fraction
+from coupling.closures.front_back_gas import sink_coefficient
+from coupling.closures.math_ops import UFL_OPS
 from coupling.fem import fast_assembly
 from coupling.fem.petsc_options import configure
 from coupling.fem.jit import JIT_OPTIONS
@@ -374,6 +381,13 @@ class VansGas:
         y_p = wall_distance(self.mesh, self.params.degree)
         return shear_coefficient(self.rho, self.turbulence.friction_velocity, self.mu / self.rho, y_p)
 
+    def _front_back_coefficient(self):
+        """eps k(|u^n|) (kg/m3/s): the front and back walls' friction on the gas, depth apart, lagged
+        one step in its speed (coupling.closures.front_back_gas, the law params.front_back_gas)."""
+        prm, u_n = self.params, self.u_n
+        return self.eps * sink_coefficient(UFL_OPS, prm.front_back_gas, ufl.sqrt(ufl.dot(u_n, u_n)), self.rho,
+                                           self.mu, prm.depth)
+
     def effective_viscosity(self):
         """mu, or mu + mu_t with the k-epsilon gas (Pa s): the viscosity of tau and of SUPG."""
         return self.mu if self.turbulence is None else self.mu + self.turbulence.eddy_viscosity
@@ -398,12 +412,15 @@ class VansGas:
         def tau(w):
             return mu * (ufl.grad(w) + ufl.grad(w).T) - 2.0 / 3.0 * mu * ufl.div(w) * ufl.Identity(2)
 
+        # the particles' drag and the front and back walls' friction, both implicit in u: f = -resist u (+ beta u_s)
+        resist = beta if prm.front_back_gas is None else beta + self._front_back_coefficient()
+
         # 1. predictor: residual R(u) of the momentum equation with p^n
-        residual = (rho * eps * ((u - u_n) / dt + ufl.dot(ufl.grad(u), u_n)) + beta * u - beta_us
+        residual = (rho * eps * ((u - u_n) / dt + ufl.dot(ufl.grad(u), u_n)) + resist * u - beta_us
                     + c_p * ufl.grad(self.p) - g_c * rho * g)
         F = (ufl.inner(rho * eps * ((u - u_n) / dt + ufl.dot(ufl.grad(u), u_n)), v) * dx
              + ufl.inner(eps * tau(u), ufl.grad(v)) * dx
-             + ufl.inner(beta * u - beta_us, v) * dx
+             + ufl.inner(resist * u - beta_us, v) * dx
              + ufl.inner(c_p * ufl.grad(self.p) - g_c * rho * g, v) * dx)
         un_out = ufl.dot(u_n, n)
         F += 0.5 * rho * eps * (abs(un_out) - un_out) * ufl.inner(u, v) * ds(OUTLET)   # backflow
@@ -411,7 +428,7 @@ class VansGas:
             nu = mu / rho
             speed = ufl.sqrt(ufl.dot(u_n, u_n))
             tau_s = 1.0 / ufl.sqrt((2.0 / dt) ** 2 + (2.0 * speed / h) ** 2 + (4.0 * nu / h ** 2) ** 2
-                                   + (beta / (rho * eps)) ** 2)
+                                   + (resist / (rho * eps)) ** 2)
             F += tau_s * ufl.inner(residual, ufl.dot(ufl.grad(v), u_n)) * dx
         if prm.wall in ("slip", "wall-function"):
             F += prm.wall_penalty * mu * eps / h * ufl.dot(u, n) * ufl.dot(v, n) * ds(WALL)
@@ -423,7 +440,7 @@ class VansGas:
                                  order=self._upward_order() if fast else None)
 
         # 2. pressure increment
-        A_coef = rho * eps / dt + beta
+        A_coef = rho * eps / dt + resist
         a_p = eps * c_p / A_coef * ufl.inner(ufl.grad(phi), ufl.grad(q)) * ufl.dx
         L_p = (ufl.inner(eps * self.u_star, ufl.grad(q)) * ufl.dx
                - eps * ufl.dot(self.u_star, n) * q * ds(INLET)

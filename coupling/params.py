@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 from typing import Optional
 
+from coupling.closures.front_back_gas import LAWS as FRONT_BACK_GAS_LAWS
 from coupling.boundary.inlet_schedule import check_schedule
 from coupling.turbulence.params import GasKEpsilon
 from meshes.parameter_fields import check_declared, declared, fail
@@ -67,7 +68,9 @@ class GasParams:
     LU for predictor and correction, the same Cholesky for the pressure, dolfinx's assembly;
     slower, kept as the reference); turbulence: the k-epsilon model of the gas
     (coupling.turbulence.gas_model, effect turbulence-k-epsilon) or None, a laminar gas of which
-    nothing turbulent is built.
+    nothing turbulent is built; front_back_gas: the gas's friction on the front and back walls of
+    the pseudo-2D bed, depth apart, one of coupling.closures.front_back_gas.LAWS ('laminar', the
+    Hele-Shaw cell; 'turbulent', Dean's channel friction), or None: no such walls for the gas.
     """
     rho_g: float = 1.225
     mu_g: float = 1.7894e-5
@@ -88,10 +91,13 @@ class GasParams:
     wall_penalty: float = 1e3
     linear_solver: str = "iterative"
     turbulence: Optional[GasKEpsilon] = None
+    front_back_gas: Optional[str] = None
 
     def __post_init__(self):
         if self.turbulence is not None and not isinstance(self.turbulence, GasKEpsilon):
             _fail(self, "turbulence", "must be a GasKEpsilon or None", self.turbulence)
+        if self.front_back_gas is not None and self.front_back_gas not in FRONT_BACK_GAS_LAWS:
+            _fail(self, "front_back_gas", f"must be one of {', '.join(FRONT_BACK_GAS_LAWS)} or None", self.front_back_gas)
         _positive(self, "rho_g", "mu_g", "depth", "dt", "cfl_target", "dt_min", "dt_max", "wall_penalty")
         _non_negative(self, "ramp_time", "gravity")
         if not (isinstance(self.inlet_velocity, (int, float)) and math.isfinite(self.inlet_velocity)):

@@ -12,6 +12,7 @@ particles are 3D with y across the depth. Air: rho_g 1.225 kg/m3, mu_g 1.7894e-5
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 import ufl
@@ -22,6 +23,7 @@ from coupling.closures.drag import ergun_pressure_gradient, jit_law, law_for
 from coupling.momentum_exchange import EPS_MAX_DRAG
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 from coupling.prescribed_particles import ExplicitParticles
+from dem.engine import Simulation
 from meshes.rectangle import tagged_rectangle
 from meshes.verification_record import record
 
@@ -123,6 +125,22 @@ def packed_bed(diameter=2e-3, void_fraction=0.4, velocity=0.3, model="A", drag="
     return loop, height
 
 
+def front_back_channel_pressure(law, gap=0.015, velocity=5.0, height=0.05, steps=120, dt=2e-4):
+    """Inlet-mean pressure (Pa) of air alone (no particles) driven up a slip-walled column 0.01 m wide
+    and ``height`` high (2 x 10 cells) between front and back walls ``gap`` apart with the gas
+    friction ``law`` (coupling.closures.front_back_gas; None: no such walls), after ``steps`` gas
+    steps of ``dt``; the production solver (coupling.gas_vans, P2-P1). The plug flow is set by
+    continuity at once; the incremental pressure relaxes to it over some 100 steps whatever the
+    step: at 5 m/s without walls the drop less the gas column is 0.03-0.6 Pa off after 20-40 steps,
+    below 1e-4 Pa after 80-120 (dt 2e-4, 5e-4 and 1e-3 s, measured 2026-12-24)."""
+    from coupling.gas_vans import VansGas
+    msh, ft = tagged_rectangle(0.01, height, 2, 10)
+    gas = VansGas(msh, ft, GasParams(inlet_velocity=velocity, depth=gap, wall="slip", dt=dt, front_back_gas=law))
+    for _ in range(steps):
+        gas.step()
+    return _inlet_pressure(gas)
+
+
 def drag_impulse_balance(model="A", diameter=1e-3, density=2500.0, drag="drag-gidaspow", steps=20, seed=3):
     """300 free spheres (coupling.prescribed_particles, no contacts) thrown at random velocities
     (mean 0.5 m/s along +x, spread 1 m/s) into a 1.5 m/s air stream through a 40 mm x 80 mm column
@@ -152,6 +170,38 @@ def drag_impulse_balance(model="A", diameter=1e-3, density=2500.0, drag="drag-gi
     return gas_side, loop.drag_impulse[[0, 2]].copy()
 
 
+class FluidisedSeries(NamedTuple):
+    """What fluidised_bed records at every gas step (the first six) and the bed's constants."""
+    times: np.ndarray      # s
+    dp: np.ndarray         # inlet pressure minus the gas column rho_g g H, Pa
+    outflow: np.ndarray    # the gas's net outflow of vertical momentum, int rho_g eps u_z (u . n) ds / W, Pa
+    plate: np.ndarray      # the plate's upward force on the spheres per cross-section area, Pa (_PlateMeter)
+    momentum: np.ndarray   # the spheres' vertical momentum per cross-section area, kg/m/s
+    count: np.ndarray      # spheres in the column (those thrown above the top leave through the outlet)
+    mass: float            # of one sphere, kg
+    area: float            # cross-section W D, m2
+    u: float               # superficial gas velocity, m/s
+    u_mf: float            # the drag law's U_mf at eps 0.45, m/s
+
+
+class _PlateMeter(Simulation):
+    """A DEM simulation that sums the vertical impulse of its plane walls on the particles over
+    every step (the z components of plane_wall_loads after each step, times dt): in a box of
+    frictionless spheres only the floor pushes vertically. take_impulse() returns the sum since
+    the last call (N s)."""
+    _impulse = 0.0
+
+    def run(self, nsteps, **kwargs):
+        return super().run(nsteps, callback=self._meter, **kwargs)
+
+    def _meter(self, sim):
+        self._impulse += float(sim.plane_wall_loads()[:, 2].sum()) * sim.dt
+
+    def take_impulse(self) -> float:
+        impulse, self._impulse = self._impulse, 0.0
+        return impulse
+
+
 def fluidised_bed(diameter=2e-3, density=2500.0, drag="drag-gidaspow", model="A", velocity_ratio=2.0,
                   t_end=1.3, seed=1):
     """A bed of frictionless DEM spheres (dem.engine.Simulation, linear spring-dashpot k = 1000 N/m
@@ -161,10 +211,7 @@ def fluidised_bed(diameter=2e-3, density=2500.0, drag="drag-gidaspow", model="A"
     The spheres (55 % of a 15 d layer) are inserted at random in a layer twice that height and fall
     into the gas stream (ramped over 0.05 s). Centre-count void fraction on cells of 2.5 d (with it,
     the pressure-gradient forces on the particles sum to exactly the solids' share of the gas
-    pressure force), slip gas walls, gas step 1 ms. Returns (times (s), inlet pressure minus the gas
-    column rho_g g H (Pa), particles in the column (particles thrown above the top leave through
-    the outlet), particle mass, cross-section area W D, U, U_mf), the first three per gas step."""
-    from dem.engine import Simulation
+    pressure force), slip gas walls, gas step 1 ms. Returns a FluidisedSeries."""
     from dem.insertion import insert_random
     from dem.params import DEMConfig, LinearSpringDashpot, Walls
     from dem.walls import box_planes
@@ -185,7 +232,7 @@ def fluidised_bed(diameter=2e-3, density=2500.0, drag="drag-gidaspow", model="A"
     mass = float(probe.masses()[0])
     substeps = max(1, math.ceil(gas.dt / (0.1 * contact.collision_time(mass / 2))))
     cfg = DEMConfig(radii=np.full(n, r), density=density, contact=contact, dt=gas.dt / substeps, walls=walls)
-    sim = Simulation(cfg, x)
+    sim = _PlateMeter(cfg, x)
     sim.external_force, sim.external_torque = np.zeros((n, 3)), np.zeros((n, 3))
     msh, ft = tagged_rectangle(width, height, 6, 60)
     prm = CouplingParams(drag=drag, substeps=substeps, gas=gas,
@@ -193,12 +240,47 @@ def fluidised_bed(diameter=2e-3, density=2500.0, drag="drag-gidaspow", model="A"
                          forces=InterphaseFlags.for_model(model))
     loop = CfdDem(msh, ft, prm, sim)
     steps = int(round(t_end / gas.dt))
-    times, dp, count = np.empty(steps), np.empty(steps), np.empty(steps, dtype=int)
+    g_u, n_out = loop.gas.u, ufl.FacetNormal(msh)
+    outflow = fem.form(gas.rho_g * loop.gas.eps * g_u[1] * ufl.dot(g_u, n_out) * ufl.ds)
+    times, dp, flux, plate, momentum = (np.empty(steps) for _ in range(5))
+    count = np.empty(steps, dtype=int)
     for k in range(steps):
         loop.step()
         times[k], count[k] = loop.gas.time, sim.n
         dp[k] = _inlet_pressure(loop.gas) - gas.rho_g * gas.gravity * height
-    return times, dp, count, mass, width * depth, u_in, u_mf
+        flux[k] = fem.assemble_scalar(outflow) / width
+        plate[k] = sim.take_impulse() / (gas.dt * width * depth)
+        momentum[k] = mass * float(sim.v[:, 2].sum()) / (width * depth)
+    return FluidisedSeries(times, dp, flux, plate, momentum, count, mass, width * depth, u_in, u_mf)
+
+
+def _carried_by_gas_and_plate(bed: FluidisedSeries, density, t_average, label, context):
+    """Two records of a fluidised_bed run over its gas steps after t_average, each over the bed's
+    buoyant weight per area W = N m_p (1 - rho_g/rho_p) g/(W D) (N the spheres in the column at each
+    step, averaged). The spheres' vertical momentum balance over the window T: the gas's force on
+    them (the pressure drop less the gas's net outflow of vertical momentum) and the plate's carry
+    the weight and change the spheres' momentum P,
+        (mean(dp - outflow + F_plate/A) - (P_end - P_start)/(A T)) / W = 1   (1 %);
+    and the gas's share, mean(dp)/W, with the standard error of 10 batch means (reported: the plate
+    carries what a collapsing slug lays on it)."""
+    window = bed.times > t_average
+    first = int(np.argmax(window))
+    span = float(bed.times[-1] - bed.times[first - 1])
+    weight = float((bed.count[window] * bed.mass * (1.0 - GasParams().rho_g / density) * GRAVITY / bed.area).mean())
+    gas, held, flux = (a[window] / weight for a in (bed.dp, bed.plate, bed.outflow))
+    inertia = float(bed.momentum[-1] - bed.momentum[first - 1]) / span / weight
+    batches = np.array([b.mean() for b in np.array_split(gas, 10)])
+    error = float(batches.std(ddof=1) / math.sqrt(len(batches)))
+    half = len(gas) // 2
+    note = (f"{context}, mean of {len(gas)} gas steps over {bed.times[first - 1]:.3g}-{bed.times[-1]:.3g} s, "
+            f"weight {weight:.4g} Pa")
+    return [record(f"momentum balance at {label} (plateau)", float((gas - flux + held).mean()) - inertia, 1.0,
+                   "-", note + f"; of the weight: gas {gas.mean():.4f}, momentum outflow {flux.mean():.4f}, plate "
+                   f"{held.mean():.4f}, the spheres' momentum change {inertia:.4f}; expected: the bed's weight",
+                   tolerance=0.01),
+            record(f"dp/weight at {label} (plateau)", float(gas.mean()), 1.0, "-",
+                   note + f"; +- {error:.4f} (standard error, 10 batch means), halves {gas[:half].mean():.4f}, "
+                   f"{gas[half:].mean():.4f}; the gas's share of the weight (reported)")]
 
 
 # ----------------------------------------------------------------------------- cases
@@ -234,26 +316,50 @@ def ergun_packed_bed(diameter=2e-3, void_fraction=0.4, velocity=0.3, model="A"):
 
 def fluidised_plateau(diameter=2e-3, density=2500.0, drag="drag-gidaspow", model="A",
                       velocity_ratios=(2.0, 2.5), t_end=2.3, t_average=0.3):
-    """Above minimum fluidisation the time-averaged pressure drop (from t_average to t_end) is the
-    bed's buoyant weight per unit area, N m_p (1 - rho_g/rho_p) g/(W D) with N the particles in the
-    column at each step, at every velocity (the plateau); 5 %. A slugging DEM bed of about 700
-    frictionless spheres; slow (1.5 to 2 minutes per velocity on one core).
+    """Above minimum fluidisation the bed's buoyant weight per unit area, N m_p (1 - rho_g/rho_p) g/(W D)
+    with N the particles in the column at each step, is carried by the gas and the distributor plate:
+    the spheres' momentum balance over the window from t_average to t_end against the weight, 1 %,
+    at every velocity (the plateau; _carried_by_gas_and_plate); the gas's share is reported with its
+    standard error. A slugging DEM bed of about 700 frictionless spheres; slow (1.5 to 2 minutes per
+    velocity on one core).
 
-    The average is over 2 s because the slugs make the pressure drop swing by +-25 % at a few Hz:
-    1 s windows of one run scatter by +-3 %, and the distributor carries part of the bed while a
-    slug collapses onto it, which leaves the mean 1 to 4 % below the weight (more so nearer U_mf)."""
+    The average is over 2 s because the slugs make the pressure drop swing by +-25 % at a few Hz,
+    and the distributor carries part of the bed while a slug collapses onto it (2.6 % of the weight
+    at 2 U_mf, 4 % at 2.5). The balance closes to 0.8 % at 2 U_mf and 1.1 % at 2.5 U_mf (2026-12-24;
+    0.3 % for the 1 mm beads of minimum_fluidisation at lower speeds). The rest grows with the gas
+    speed; its cause is not established (the inlet pressure, measured as the nodal or the integral
+    mean alike, is not the discrete equations' own reaction force at a Dirichlet inlet: the
+    likeliest)."""
     records = []
     for ratio in velocity_ratios:
-        times, dp, count, mass, area, u, u_mf = fluidised_bed(diameter, density, drag, model, ratio, t_end)
-        window = times > t_average
-        weight = count[window] * mass * (1.0 - GasParams().rho_g / density) * GRAVITY / area
-        mean = float(dp[window].mean())
-        records.append(record(f"dp at U = {ratio:g} U_mf", mean, float(weight.mean()), "Pa",
-                              f"U = {u:.3g} m/s (U_mf = {u_mf:.3g} m/s at eps 0.45, {drag}, model {model}), "
-                              f"{count[0]} particles of {diameter:g} m ({count[0] - count[-1]} thrown out), "
-                              f"mean of {int(window.sum())} gas steps from "
-                              f"{t_average:g} s to {t_end:g} s (range {dp[window].min():.4g}..{dp[window].max():.4g} Pa); "
-                              "expected: bed weight per unit area", tolerance=0.05))
+        bed = fluidised_bed(diameter, density, drag, model, ratio, t_end)
+        context = (f"U = {bed.u:.3g} m/s (U_mf = {bed.u_mf:.3g} m/s at eps 0.45, {drag}, model {model}), "
+                   f"{bed.count[0]} particles of {diameter:g} m ({bed.count[0] - bed.count[-1]} thrown out)")
+        records += _carried_by_gas_and_plate(bed, density, t_average, f"{ratio:g} U_mf", context)
+    return records
+
+
+def front_back_friction(gap=0.015, laminar_velocity=0.5, turbulent_velocity=5.0):
+    """Air alone between the front and back walls of the pseudo-2D bed (front_back_channel_pressure)
+    against developed flow between plates: the pressure drop less the gas column is 12 mu U L / D^2
+    for the laminar walls (plane Poiseuille, Batchelor 1967, Sec. 4.2; at ``laminar_velocity``) and
+    C_f rho U^2 L / D with Dean's (1978) C_f = 0.073 Re^(-1/4), Re = rho U D / mu, for the turbulent
+    ones (at ``turbulent_velocity``); each to 1e-3, after 120 steps at CFL 0.2. The same closure as the TFM's gas
+    (tfm.front_back_poiseuille)."""
+    air, height = GasParams(), 0.05
+    column = air.rho_g * air.gravity * height
+    records = []
+    for law, u in (("laminar", laminar_velocity), ("turbulent", turbulent_velocity)):
+        reynolds = air.rho_g * u * gap / air.mu_g
+        if law == "laminar":
+            expected, source = 12.0 * air.mu_g * u * height / gap ** 2, "12 mu U L / D^2 (plane Poiseuille)"
+        else:
+            expected = 0.073 * reynolds ** -0.25 * air.rho_g * u ** 2 * height / gap
+            source = "C_f rho U^2 L / D, C_f = 0.073 Re^-1/4 (Dean 1978)"
+        dp = front_back_channel_pressure(law, gap, u, height) - column
+        records.append(record(f"{law} friction pressure drop, D = {gap:g} m", dp, expected, "Pa",
+                              f"air alone, U {u:g} m/s, Re = rho U D/mu = {reynolds:.0f}, column {height:g} m; "
+                              f"expected: {source}", tolerance=1e-3))
     return records
 
 
@@ -277,9 +383,9 @@ def minimum_fluidisation(diameter=1e-3, density=2500.0, void_fraction=0.4, drag=
     """Minimum fluidisation of CFD-DEM beds of 1 mm glass in air: the pressure drop against the
     superficial velocity U (ratios of U_mf of Ergun at ``void_fraction``). Fixed-bed branch: the
     packed_bed column (eps exactly ``void_fraction``, 50 mm) at fixed_ratios, against Ergun (1952), 5 %;
-    plateau: the fluidised_bed DEM bed at fluidised_ratios, whose time-averaged pressure drop is the
-    fraction f of its buoyant weight that the gas carries (against 1, 5 %), taken onto the packed
-    column's bed as f (1 - eps)(rho_p - rho_g) g H. U_mf where the fitted branches meet
+    plateau: the fluidised_bed DEM bed at fluidised_ratios, whose buoyant weight the gas's pressure
+    drop and the distributor plate carry together (against 1, 1 %); the gas's share f of it, taken
+    onto the packed column's bed as f (1 - eps)(rho_p - rho_g) g H, is the plateau of the fit. U_mf where the fitted branches meet
     (coupling.closures.fluidisation) against Ergun's U_mf at ``void_fraction`` and Wen & Yu (1966),
     10 %. Slow (the DEM bed: about 30 s of one core per velocity, 2 minutes on a loaded machine)."""
     from coupling.closures.fluidisation import (ergun_minimum_fluidisation, fluidisation_fit,
@@ -301,19 +407,12 @@ def minimum_fluidisation(diameter=1e-3, density=2500.0, void_fraction=0.4, drag=
                               tolerance=0.05))
     weight_per_volume = (1.0 - eps) * (density - rho_g) * GRAVITY
     for ratio in fluidised_ratios:
-        times, pressure, count, mass, area, u_in, _ = fluidised_bed(diameter, density, drag, model,
-                                                                    ratio * u_ergun / u_law, t_end)
-        window = times > t_average
-        weight = count[window] * mass * (1.0 - rho_g / density) * GRAVITY / area
-        carried = float(pressure[window].mean() / weight.mean())
-        half = int(window.sum()) // 2
-        halves = [float(pressure[window][s].mean() / weight.mean()) for s in (slice(None, half), slice(half, None))]
-        u.append(u_in)
-        dp.append(carried * weight_per_volume * height)
-        records.append(record(f"dp/weight at {ratio:g} U_mf (plateau)", carried, 1.0, "-",
-                              f"U = {u_in:.4g} m/s, {count[0]} DEM spheres ({count[0] - count[-1]} thrown out), mean "
-                              f"over {t_average:g}-{t_end:g} s (halves {halves[0]:.4f}, {halves[1]:.4f}), weight "
-                              f"{weight.mean():.4g} Pa; expected: the buoyant bed weight", tolerance=0.05))
+        bed = fluidised_bed(diameter, density, drag, model, ratio * u_ergun / u_law, t_end)
+        context = f"U = {bed.u:.4g} m/s, {bed.count[0]} DEM spheres ({bed.count[0] - bed.count[-1]} thrown out)"
+        balance, share = _carried_by_gas_and_plate(bed, density, t_average, f"{ratio:g} U_mf", context)
+        u.append(bed.u)
+        dp.append(share["measured"] * weight_per_volume * height)
+        records += [balance, share]
     fit = fluidisation_fit(np.array(u), np.array(dp))
     fitted = (f"fit on the packed column ({height:g} m at eps {eps:g}): fixed bed dp = {fit.a:.5g} U + {fit.b:.5g} U^2 "
               f"on the {fit.split} lowest velocities, plateau {fit.plateau:.5g} Pa (the bed weight "
@@ -330,6 +429,7 @@ CASES = {
     "ergun_packed_bed": ergun_packed_bed,
     "fluidised_plateau": fluidised_plateau,
     "momentum_exchange": momentum_exchange,
+    "front_back_friction": front_back_friction,
     "minimum_fluidisation": minimum_fluidisation,
 }
 SLOW = {"fluidised_plateau", "minimum_fluidisation"}   # run only when named: a minute or more of coupled DEM per velocity

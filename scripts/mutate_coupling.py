@@ -20,13 +20,18 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import mutate_closures as mc  # noqa: E402
 
-TESTS = ["tests/coupling/test_interphase_verification.py", "tests/coupling/test_interphase_forces.py",
+TESTS = ["tests/coupling/closures/test_front_back_gas.py", "tests/coupling/test_interphase_verification.py", "tests/coupling/test_interphase_forces.py",
          "tests/coupling/test_drag.py", "tests/coupling/test_coupling_verification.py"]
-"""The grid of published drag values first (seconds), then the cases through the coupling loop."""
+"""The front and back walls' gas friction and the grid of published drag values first (seconds), then
+the cases through the coupling loop."""
 
 DRAG, FORCES = "coupling/closures/drag.py", "coupling/interphase_forces.py"
 T = mc.Target
 TARGETS = [
+    T("coupling/closures/front_back_gas.py", "sink_coefficient",
+      coefficients=(("laminar = 12.0 * mu_g", "laminar = 6.0 * mu_g", "laminar 12 mu/D^2 halved"),
+                    ("turbulent = DEAN_COEFFICIENT *", "turbulent = 0.5 * DEAN_COEFFICIENT *", "Dean's 0.073 halved"),
+                    ("speed) ** 0.75", "speed) ** 0.375", "Re exponent 3/4 halved"))),
     T(DRAG, "particle_reynolds"),
     T(DRAG, "ergun", coefficients=(("150.0 * alpha_s", "75.0 * alpha_s", "viscous 150 halved"),
                                    ("1.75 * alpha_s", "0.875 * alpha_s", "inertial 1.75 halved"))),

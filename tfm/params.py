@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Optional, Union
 
 from coupling.closures.drag import DRAG_LAWS
+from coupling.closures.front_back_gas import LAWS as FRONT_BACK_GAS_LAWS
 from meshes import parameter_fields
 from meshes.parameter_fields import UP_TO_ONE, ParameterError, declared
 from coupling.boundary.inlet_schedule import check_schedule, inlet_fraction
@@ -348,6 +349,9 @@ class TFMParams:
     front_back_gap: Optional[float] = None
     """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
     When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
+    front_back_gas: str = "laminar"
+    """The gas's friction on those walls, one of coupling.closures.front_back_gas.LAWS: 'laminar'
+    (the Hele-Shaw cell) or 'turbulent' (Dean's channel friction)."""
     gas_turbulence: Optional[GasKEpsilon] = None
     """The gas's k-epsilon model (coupling.turbulence.gas_model), or None: a laminar gas (nothing of it is built)."""
 
@@ -368,6 +372,7 @@ class TFMParams:
         _choice(self, "pspg_tau", PSPG_TAU)
         if self.front_back_gap is not None:
             _positive(self, "front_back_gap")
+        _choice(self, "front_back_gas", FRONT_BACK_GAS_LAWS)
         if self.gas_turbulence is not None and not isinstance(self.gas_turbulence, GasKEpsilon):
             _fail(self, "gas_turbulence", "must be a GasKEpsilon or None", self.gas_turbulence)
         value = self.initial_alpha_s

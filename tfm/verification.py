@@ -425,10 +425,13 @@ def solids_mass_closed_box(cells=16, steps=1000, courant=0.9):
                    f"{res['excess']:.1e}", tolerance=0.0)]
 
 
-def front_back_inlet_pressure(gap, viscosity=1e-3, velocity=0.2, density=1.0, height=0.05, steps=40):
+def front_back_inlet_pressure(gap, viscosity=1e-3, velocity=0.2, density=1.0, height=0.05, steps=40,
+                              law="laminar"):
     """Inlet-mean gas pressure (Pa) of gas alone driven up a slip-walled column 0.01 m wide and
-    ``height`` high between front and back walls ``gap`` apart (None: no such walls), after ``steps``
-    steps of 2e-3 s (many relaxation times rho D^2/(12 mu)); P1-P1, the production forms."""
+    ``height`` high between front and back walls ``gap`` apart (None: no such walls) with the gas
+    friction ``law`` (coupling.closures.front_back_gas), after ``steps`` steps of 2e-3 s (the
+    plug flow is set by continuity at once; the laminar relaxation time rho D^2/(12 mu) is passed many
+    times); P1-P1, the production forms."""
     from meshes.rectangle import tagged_rectangle
     from meshes import tags
     from tfm.params import Closures, Gas, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallFreeSlip
@@ -437,7 +440,7 @@ def front_back_inlet_pressure(gap, viscosity=1e-3, velocity=0.2, density=1.0, he
     params = TFMParams(closures=Closures(granular_temperature=GranularTemperatureAlgebraic()),
                        gas=Gas(rho_g=density, mu_g=viscosity), solids_wall=WallFreeSlip(), inlet=Inlet(velocity=velocity),
                        time=TimeStepping(dt=2e-3, t_end=1.0), initial_alpha_s=0.0, bed_height=1e-3,
-                       element="P1-P1", front_back_gap=gap)
+                       element="P1-P1", front_back_gap=gap, front_back_gas=law)
     solver = TFMSolver(msh, facet_tags, params, gas_wall="slip")
     solver.patch_bed()
     for _ in range(steps):
@@ -447,16 +450,26 @@ def front_back_inlet_pressure(gap, viscosity=1e-3, velocity=0.2, density=1.0, he
     return fem.assemble_scalar(fem.form(p * solver.ds(tags.INLET))) / area
 
 
-def front_back_poiseuille(gap=0.01, viscosity=1e-3, velocity=0.2):
-    """Gas between the front and back walls of a slot (tfm.front_back_walls) against plane Poiseuille
-    flow: the pressure drop over the column, less its hydrostatic part, is 12 mu U L / D^2
-    (Batchelor 1967, Sec. 4.2), to 1e-3."""
+def front_back_poiseuille(gap=0.01, viscosity=1e-3, velocity=0.2, turbulent_gap=0.015, turbulent_velocity=5.0):
+    """Gas between the front and back walls of a slot (tfm.front_back_walls) against developed flow
+    between plates: the pressure drop over the column, less its hydrostatic part, is 12 mu U L / D^2
+    for the laminar walls (plane Poiseuille, Batchelor 1967, Sec. 4.2) and C_f rho U^2 L / D with
+    Dean's (1978) C_f = 0.073 Re^(-1/4), Re = rho U D / mu, for the turbulent ones (air at
+    ``turbulent_velocity`` in ``turbulent_gap``, zhao2008-slot's depth); each to 1e-3."""
     height, density, g = 0.05, 1.0, 9.81
     dp = front_back_inlet_pressure(gap, viscosity, velocity, density, height) - density * g * height
     expected = 12.0 * viscosity * velocity * height / gap ** 2
+    air, mu_air = 1.225, 1.7894e-5
+    reynolds = air * turbulent_velocity * turbulent_gap / mu_air
+    dp_t = (front_back_inlet_pressure(turbulent_gap, mu_air, turbulent_velocity, air, height, law="turbulent")
+            - air * g * height)
+    expected_t = 0.073 * reynolds ** -0.25 * air * turbulent_velocity ** 2 * height / turbulent_gap
     return [record(f"friction pressure drop, D = {gap:g} m", dp, expected, "Pa",
                    f"gas alone, mu {viscosity:g} Pa s, U {velocity:g} m/s, column {height:g} m; expected: "
-                   f"12 mu U L / D^2 (plane Poiseuille, Batchelor 1967)", tolerance=1e-3)]
+                   f"12 mu U L / D^2 (plane Poiseuille, Batchelor 1967)", tolerance=1e-3),
+            record(f"turbulent friction pressure drop, D = {turbulent_gap:g} m", dp_t, expected_t, "Pa",
+                   f"air, U {turbulent_velocity:g} m/s, Re = rho U D/mu = {reynolds:.0f}, column {height:g} m; "
+                   "expected: C_f rho U^2 L / D, C_f = 0.073 Re^-1/4 (Dean 1978)", tolerance=1e-3)]
 
 
 # ----------------------------------------------------------------------------- sheared strip

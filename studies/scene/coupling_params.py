@@ -12,7 +12,7 @@ gives the drag kernel its factor (coupling.momentum_exchange).
 from coupling.params import CouplingParams, GasParams, InterphaseFlags, VoidFractionParams
 
 from .dem_params import coarse_graining
-from .tfm_params import gas_turbulence
+from .tfm_params import front_back_gas, gas_turbulence
 from .effect_catalog import REGISTRY
 from .effects import for_model
 from ..errors import NotAvailable, SceneError
@@ -64,7 +64,8 @@ def coupling_params(scene) -> CouplingParams:
                     inlet_schedule=tuple(tuple(p) for p in scene.operating.inlet_schedule),
                     wall=scene.walls.gas, depth=g.depth, gravity=GRAVITY, dt=scene.numerics.dt_gas,
                     degree=2 if scene.numerics.gas_element == "P2-P1" else 1,
-                    turbulence=gas_turbulence(scene, "dem"))
+                    turbulence=gas_turbulence(scene, "dem"),
+                    front_back_gas=front_back_gas(scene) if scene.walls.front_back else None)
     forces = InterphaseFlags.for_model(model, saffman="lift-saffman" in effects, magnus="magnus" in effects,
                                        rotational_drag="rotational-drag" in effects)
     grain = coarse_graining(effects)

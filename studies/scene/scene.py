@@ -84,8 +84,10 @@ class Walls:
                    "functions of the k-epsilon gas, both models; needs the effect turbulence-k-epsilon: "
                    "coupling/turbulence/wall_function.py, docs/turbulence.md)", rule=r.one_of("no-slip", "slip", "wall-function"))
     front_back: bool = key(True, doc="pseudo-2D slot: front and back walls geometry.depth apart; the DEM "
-                           "particles meet them, the planar TFM feels their depth-averaged shear (gas: "
-                           "12 mu_g u_g / D^2, solids: the Johnson-Jackson wall over the depth; tfm/front_back_walls.py)")
+                           "particles meet them, the gas of both models feels their depth-averaged friction "
+                           "(12 mu_g u_g / D^2 of plane Poiseuille flow, or Dean's turbulent channel friction "
+                           "C_f = 0.073 Re^-1/4 with walls.gas = 'wall-function'; coupling/closures/front_back_gas.py) "
+                           "and the planar TFM's solids their Johnson-Jackson shear over the depth (tfm/front_back_walls.py)")
 
 
 @dataclass(frozen=True)

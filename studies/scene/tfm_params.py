@@ -32,6 +32,7 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
                                                              'upwind-viscosity')
   numerics.tfm_solids_transport                           -> solids_transport ('upwind' or 'muscl')
   walls.front_back, geometry.depth                        -> front_back_gap (D, or None without those walls)
+  walls.gas ("wall-function": turbulent, else laminar)    -> front_back_gas (their gas friction)
   walls.gas                                               -> the TFMSolver option gas_wall
 
 operating.outlet_pressure is a constant gauge offset of an incompressible gas: the engine keeps
@@ -74,7 +75,7 @@ _KEYS = {
     ("TFMParams", "solids_advection"): "numerics.tfm_solids_advection",
     ("TFMParams", "solids_transport"): "numerics.tfm_solids_transport",
     ("TFMParams", "pspg_tau"): "numerics.tfm_pspg_tau",
-    ("TFMParams", "front_back_gap"): "geometry.depth",
+    ("TFMParams", "front_back_gap"): "geometry.depth", ("TFMParams", "front_back_gas"): "walls.gas",
     ("Closures", "frictional_viscosity"): "effects.frictional-viscosity-schaeffer",
 }
 """(class, field) of a tfm.params parameter -> the scene key it comes from. A field of an effect's
@@ -198,6 +199,13 @@ def front_back_gap(scene):
     return scene.geometry.depth if scene.walls.front_back else None
 
 
+def front_back_gas(scene) -> str:
+    """The gas's friction on the front and back walls (coupling.closures.front_back_gas), for both
+    models: 'turbulent' (Dean's channel friction) when the gas walls are the k-epsilon gas's wall
+    functions (walls.gas = "wall-function"), else 'laminar' (the Hele-Shaw cell)."""
+    return "turbulent" if scene.walls.gas == "wall-function" else "laminar"
+
+
 def _check_transport_ranks(scene):
     """The limited reconstruction (numerics.tfm_solids_transport = 'muscl') runs in serial only."""
     from mpi4py import MPI
@@ -226,5 +234,6 @@ def tfm_params(scene) -> tp.TFMParams:
                                        gas_advection=n.tfm_gas_advection,
                                        solids_advection=n.tfm_solids_advection, pspg_tau=n.tfm_pspg_tau,
                                        solids_transport=n.tfm_solids_transport,
-                                       front_back_gap=front_back_gap(scene), gas_turbulence=gas_turbulence(scene),
+                                       front_back_gap=front_back_gap(scene), front_back_gas=front_back_gas(scene),
+                                       gas_turbulence=gas_turbulence(scene),
                                        bed_height=static_bed_height(scene)))
