@@ -349,9 +349,9 @@ class TFMParams:
     front_back_gap: Optional[float] = None
     """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
     When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
-    front_back_gas: str = "laminar"
+    front_back_gas: Optional[str] = "laminar"
     """The gas's friction on those walls, one of coupling.closures.front_back_gas.LAWS: 'laminar'
-    (the Hele-Shaw cell) or 'turbulent' (Dean's channel friction)."""
+    (the Hele-Shaw cell) or 'turbulent' (Dean's channel friction); None: none on the gas."""
     gas_turbulence: Optional[GasKEpsilon] = None
     """The gas's k-epsilon model (coupling.turbulence.gas_model), or None: a laminar gas (nothing of it is built)."""
 
@@ -372,7 +372,8 @@ class TFMParams:
         _choice(self, "pspg_tau", PSPG_TAU)
         if self.front_back_gap is not None:
             _positive(self, "front_back_gap")
-        _choice(self, "front_back_gas", FRONT_BACK_GAS_LAWS)
+        if self.front_back_gas is not None:
+            _choice(self, "front_back_gas", FRONT_BACK_GAS_LAWS)
         if self.gas_turbulence is not None and not isinstance(self.gas_turbulence, GasKEpsilon):
             _fail(self, "gas_turbulence", "must be a GasKEpsilon or None", self.gas_turbulence)
         value = self.initial_alpha_s

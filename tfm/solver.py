@@ -527,8 +527,9 @@ class TFMSolver:
             return None
         c = self.c
         u_gn, u_sn, _, alpha_sn = ufl.split(self.w_n)
-        k_g = gas_sink_coefficient(1.0 - alpha_sn, ufl.sqrt(ufl.dot(u_gn, u_gn)), c.rho_g, c.mu_g, gap,
-                                   self.params.front_back_gas)
+        law = self.params.front_back_gas
+        k_g = None if law is None else gas_sink_coefficient(1.0 - alpha_sn, ufl.sqrt(ufl.dot(u_gn, u_gn)), c.rho_g,
+                                                            c.mu_g, gap, law)
         wall = self.params.solids_wall
         if not isinstance(wall, JohnsonJacksonWall):
             return k_g, None

@@ -65,7 +65,7 @@ def coupling_params(scene) -> CouplingParams:
                     wall=scene.walls.gas, depth=g.depth, gravity=GRAVITY, dt=scene.numerics.dt_gas,
                     degree=2 if scene.numerics.gas_element == "P2-P1" else 1,
                     turbulence=gas_turbulence(scene, "dem"),
-                    front_back_gas=front_back_gas(scene) if scene.walls.front_back else None)
+                    front_back_gas=front_back_gas(scene))
     forces = InterphaseFlags.for_model(model, saffman="lift-saffman" in effects, magnus="magnus" in effects,
                                        rotational_drag="rotational-drag" in effects)
     grain = coarse_graining(effects)

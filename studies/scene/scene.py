@@ -85,9 +85,14 @@ class Walls:
                    "coupling/turbulence/wall_function.py, docs/turbulence.md)", rule=r.one_of("no-slip", "slip", "wall-function"))
     front_back: bool = key(True, doc="pseudo-2D slot: front and back walls geometry.depth apart; the DEM "
                            "particles meet them, the gas of both models feels their depth-averaged friction "
-                           "(12 mu_g u_g / D^2 of plane Poiseuille flow, or Dean's turbulent channel friction "
-                           "C_f = 0.073 Re^-1/4 with walls.gas = 'wall-function'; coupling/closures/front_back_gas.py) "
-                           "and the planar TFM's solids their Johnson-Jackson shear over the depth (tfm/front_back_walls.py)")
+                           "(walls.front_back_gas) and the planar TFM's solids their Johnson-Jackson shear over the "
+                           "depth (tfm/front_back_walls.py)")
+    front_back_gas: str = key("auto", doc="the gas's friction on the front and back walls, both models "
+                              "(coupling/closures/front_back_gas.py): 'laminar' (plane Poiseuille, 12 mu_g u_g / D^2), "
+                              "'turbulent' (Dean's channel friction C_f = 0.073 Re^-1/4 over the laminar floor), "
+                              "'auto' (turbulent with walls.gas = 'wall-function', else laminar) or 'none' "
+                              "(no gas friction there: the CFD-DEM gas before 2026-12-24)",
+                              rule=r.one_of("auto", "laminar", "turbulent", "none"))
 
 
 @dataclass(frozen=True)

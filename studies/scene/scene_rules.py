@@ -22,7 +22,12 @@ def _check_mirror(scene):
 
 
 def _check_walls(scene, models):
-    """walls.gas = 'wall-function' needs the k-epsilon gas."""
+    """walls.front_back_gas other than 'auto' needs the front and back walls; walls.gas =
+    'wall-function' needs the k-epsilon gas."""
+    w = scene.walls
+    if w.front_back_gas != "auto" and not w.front_back:
+        raise SceneError("walls.front_back_gas", "needs walls.front_back = true (the friction of walls the slot "
+                         "does not have)", w.front_back_gas)
     if scene.walls.gas != "wall-function":
         return
     if "turbulence-k-epsilon" not in scene.effects:

@@ -32,7 +32,7 @@ and the rest of the scene as (seed 001 Table 2 for zhao2008-slot):
                                                              'upwind-viscosity')
   numerics.tfm_solids_transport                           -> solids_transport ('upwind' or 'muscl')
   walls.front_back, geometry.depth                        -> front_back_gap (D, or None without those walls)
-  walls.gas ("wall-function": turbulent, else laminar)    -> front_back_gas (their gas friction)
+  walls.front_back_gas (auto: walls.gas decides)          -> front_back_gas (their gas friction, or None)
   walls.gas                                               -> the TFMSolver option gas_wall
 
 operating.outlet_pressure is a constant gauge offset of an incompressible gas: the engine keeps
@@ -75,7 +75,7 @@ _KEYS = {
     ("TFMParams", "solids_advection"): "numerics.tfm_solids_advection",
     ("TFMParams", "solids_transport"): "numerics.tfm_solids_transport",
     ("TFMParams", "pspg_tau"): "numerics.tfm_pspg_tau",
-    ("TFMParams", "front_back_gap"): "geometry.depth", ("TFMParams", "front_back_gas"): "walls.gas",
+    ("TFMParams", "front_back_gap"): "geometry.depth", ("TFMParams", "front_back_gas"): "walls.front_back_gas",
     ("Closures", "frictional_viscosity"): "effects.frictional-viscosity-schaeffer",
 }
 """(class, field) of a tfm.params parameter -> the scene key it comes from. A field of an effect's
@@ -199,11 +199,17 @@ def front_back_gap(scene):
     return scene.geometry.depth if scene.walls.front_back else None
 
 
-def front_back_gas(scene) -> str:
+def front_back_gas(scene):
     """The gas's friction on the front and back walls (coupling.closures.front_back_gas), for both
-    models: 'turbulent' (Dean's channel friction) when the gas walls are the k-epsilon gas's wall
-    functions (walls.gas = "wall-function"), else 'laminar' (the Hele-Shaw cell)."""
-    return "turbulent" if scene.walls.gas == "wall-function" else "laminar"
+    models: walls.front_back_gas, where 'auto' is 'turbulent' (Dean's channel friction) with the
+    k-epsilon gas's wall functions (walls.gas = "wall-function") and 'laminar' (the Hele-Shaw cell)
+    otherwise; None for 'none' or a slot without those walls."""
+    law = scene.walls.front_back_gas
+    if not scene.walls.front_back or law == "none":
+        return None
+    if law == "auto":
+        return "turbulent" if scene.walls.gas == "wall-function" else "laminar"
+    return law
 
 
 def _check_transport_ranks(scene):
