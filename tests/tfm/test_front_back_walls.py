@@ -36,7 +36,7 @@ def test_verify_case_is_within_its_tolerance():
 def test_turbulent_front_and_back_walls_are_deans_channel_friction():
     """Air at 5 m/s between walls 15 mm apart (Re = 5,135): the turbulent walls' pressure drop is
     Dean's (1978) developed channel flow, C_f = 0.073 Re^(-1/4), -dp/dz = C_f rho U^2 / D + rho g;
-    3.3 times the laminar 12 mu U / D^2 at this Re."""
+    3.7 times the laminar 12 mu U / D^2 at this Re."""
     rho, mu, u, gap = 1.225, 1.7894e-5, 5.0, 0.015
     reynolds = rho * u * gap / mu
     expected = (0.073 * reynolds ** -0.25 * rho * u ** 2 / gap + rho * G) * L
