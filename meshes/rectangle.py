@@ -3,13 +3,14 @@ import numpy as np
 from dolfinx import mesh as dmesh
 from mpi4py import MPI
 
-from meshes.tags import INLET, OUTLET, WALL
+from meshes.tags import AXIS, INLET, OUTLET, WALL
 
 
-def tagged_rectangle(width, height, nx, nz, x0=None):
+def tagged_rectangle(width, height, nx, nz, x0=None, axis=False):
     """Rectangle [-W/2, W/2] x [0, H] of nx x nz x 2 triangles; INLET at z = 0 (whole floor),
-    OUTLET at z = H, WALL at the sides. Returns (mesh, facet_tags)."""
-    x0 = -0.5 * width if x0 is None else x0
+    OUTLET at z = H, WALL at the sides. ``axis``: the (r, z) half plane of a pipe of radius W instead,
+    [0, W] x [0, H] with AXIS at r = 0 and WALL at r = W. Returns (mesh, facet_tags)."""
+    x0 = 0.0 if axis else -0.5 * width if x0 is None else x0
     msh = dmesh.create_rectangle(MPI.COMM_SELF, [np.array([x0, 0.0]), np.array([x0 + width, height])],
                                  [nx, nz], dmesh.CellType.triangle)
     fdim = 1
@@ -17,8 +18,10 @@ def tagged_rectangle(width, height, nx, nz, x0=None):
     groups = [
         (INLET, lambda x: np.isclose(x[1], 0.0, atol=tol)),
         (OUTLET, lambda x: np.isclose(x[1], height, atol=tol)),
-        (WALL, lambda x: np.isclose(x[0], x0, atol=tol) | np.isclose(x[0], x0 + width, atol=tol)),
+        (WALL, lambda x: (np.isclose(x[0], x0, atol=tol) & (not axis)) | np.isclose(x[0], x0 + width, atol=tol)),
     ]
+    if axis:
+        groups.append((AXIS, lambda x: np.isclose(x[0], x0, atol=tol)))
     indices, values = [], []
     for tag, where in groups:
         f = dmesh.locate_entities_boundary(msh, fdim, where)

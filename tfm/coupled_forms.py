@@ -39,6 +39,11 @@ UPWIND_VISCOSITY (``upwind_stress``, the earlier default, kept for comparison: i
 and widened the spout, docs/tfm.md). With front and back walls (a pseudo-2D slot,
 tfm.front_back_walls) each phase has the linear sink of their depth-averaged shear. Beyond the
 packing limit the solids pressure has the soft bound of tfm.closures.frictional_stress.
+
+The forms are written once for planar (x, z) and axisymmetric (r, z) beds: the stresses and the
+gradients they are contracted with come from ``geometry`` (tfm.form_geometry: 3x3 with the hoop
+components u_r/r when axisymmetric) and the measures carry its weight (2 pi r); advection and the
+streamline derivatives are the plane's in both (no swirl).
 """
 import ufl
 
@@ -52,6 +57,7 @@ from tfm.closures.granular_viscosity import VISCOSITIES, bulk_viscosity_lun
 from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.solids_pressure import solids_pressure_lun
 from tfm.closures.strain_rate import second_invariant_deviatoric, strain_rate
+from tfm.form_geometry import PLANAR
 from tfm.front_back_walls import sink
 from tfm.params import FrictionalPressureJohnsonJackson, FrictionalPressureKTGF, FrictionalViscositySrivastavaSundaresan
 from tfm.phase_momentum import gas_stress, phase_momentum_residual
@@ -118,17 +124,18 @@ def solids_pressure(closures, c, alpha_s, theta, alpha_s_old):
     return pressure
 
 
-def solids_viscosities(closures, c, alpha_s, theta, u_s_old, theta_old=None):
+def solids_viscosities(closures, c, alpha_s, theta, u_s_old, theta_old=None, grad=ufl.grad):
     """(mu_s, lambda_s) with mu_s = mu_kin-col + mu_fr + SOLIDS_VISCOSITY_FLOOR a, all at the old state
     (alpha_s, Theta, u_s_old) (MFIX guide; Schaeffer 1987). The frictional pressure inside mu_fr takes
     ``theta_old`` (default ``theta``): with the implicit algebraic Theta, a based-ktgf pressure
-    p_s(Theta(u_s)) over sqrt(I_2D(u_s_old)) made the first Newton step of a bed at rest fail."""
+    p_s(Theta(u_s)) over sqrt(I_2D(u_s_old)) made the first Newton step of a bed at rest fail.
+    ``grad``: the gradient of the coordinates (tfm.form_geometry) in the strain of I_2D."""
     g0 = radial_distribution_lun(alpha_s, c.alpha_max)
     args = (alpha_s, c.rho_s, c.d, theta, c.e, g0)
     mu = VISCOSITIES[closures.granular_viscosity](*args)
     fv = closures.frictional_viscosity
     if fv is not None:
-        i2d = second_invariant_deviatoric(strain_rate(u_s_old))
+        i2d = second_invariant_deviatoric(strain_rate(u_s_old, grad))
         p_fr = frictional_pressure(closures, c, alpha_s, theta if theta_old is None else theta_old, g0)
         if isinstance(fv, FrictionalViscositySrivastavaSundaresan):
             mu = mu + frictional_viscosity_srivastava_sundaresan(p_fr, alpha_s, fv.friction_packing_limit, i2d,
@@ -140,11 +147,11 @@ def solids_viscosities(closures, c, alpha_s, theta, u_s_old, theta_old=None):
     return mu + momentum_fraction(alpha_s) * SOLIDS_VISCOSITY_FLOOR, lam
 
 
-def solids_viscous_stress(closures, c, alpha_s, theta, u_s_old, u_s):
+def solids_viscous_stress(closures, c, alpha_s, theta, u_s_old, u_s, grad=ufl.grad):
     """tau_s(u_s) = 2 mu_s D + (lambda_s - 2/3 mu_s) tr D I with the viscosities of
-    ``solids_viscosities`` (old state)."""
-    mu, lam = solids_viscosities(closures, c, alpha_s, theta, u_s_old)
-    return viscous_stress(mu, lam, strain_rate(u_s))
+    ``solids_viscosities`` (old state); ``grad`` as there."""
+    mu, lam = solids_viscosities(closures, c, alpha_s, theta, u_s_old, grad=grad)
+    return viscous_stress(mu, lam, strain_rate(u_s, grad))
 
 
 def artificial_viscosities(closures, alpha_s, u_g, u_s, h, rho_g, rho_s, gas_advection, solids_advection):
@@ -180,9 +187,10 @@ def upwind_viscosity(alpha_n, rho, u_n, h):
     return alpha_n * rho * UPWIND_VISCOSITY * ufl.sqrt(ufl.inner(u_n, u_n) + SLIP_FLOOR ** 2) * h
 
 
-def upwind_stress(alpha_n, rho, u_n, u, h):
-    """2 mu_up D(u) with mu_up = alpha^n rho UPWIND_VISCOSITY |u^n| h (lagged; see UPWIND_VISCOSITY)."""
-    return 2.0 * upwind_viscosity(alpha_n, rho, u_n, h) * strain_rate(u)
+def upwind_stress(alpha_n, rho, u_n, u, h, grad=ufl.grad):
+    """2 mu_up D(u) with mu_up = alpha^n rho UPWIND_VISCOSITY |u^n| h (lagged; see UPWIND_VISCOSITY);
+    ``grad`` the gradient of the coordinates (tfm.form_geometry)."""
+    return 2.0 * upwind_viscosity(alpha_n, rho, u_n, h) * strain_rate(u, grad)
 
 
 def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
@@ -209,7 +217,7 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
                      gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None,
                      sources=None, reconstruction=None, ds_periodic=None, pspg_tau="transient",
-                     gas_eddy_viscosity=None):
+                     gas_eddy_viscosity=None, geometry=PLANAR, dS=ufl.dS):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
@@ -230,7 +238,10 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     mu_g in the gas stress and in the stabilisation parameters, or None (laminar gas).
     ``ds_periodic``: the sides of a strip periodic in x (tfm.solver ``periodic_sides``), where each
     phase keeps the traction of its interior stress, -(sigma n) . v ds: no condition there, so that a
-    flow independent of x satisfies the side rows as it does the periodic ones; or None."""
+    flow independent of x satisfies the side rows as it does the periodic ones; or None.
+    ``geometry``: the coordinates' operators (tfm.form_geometry.Planar or Axisymmetric) of the
+    stresses and their contraction with the test functions; ``dx``, ``ds_*`` and ``dS`` (the interior
+    facets of the solids flux) are then that geometry's measures (weighted by 2 pi r when axisymmetric)."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -239,20 +250,21 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     beta = exchange_coefficient(closures, c, alpha_sn, u_gn, u_sn)
     h = ufl.CellDiameter(extract_domain(w))
     k_g, k_s = front_back if front_back is not None else (None, None)
-    mu_s, lam_s = solids_viscosities(closures, c, alpha_sn, theta, u_sn, theta_old)
-    sigma_s = (viscous_stress(mu_s, lam_s, strain_rate(u_s))
-               - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * ufl.Identity(len(c.g)))
+    grad = geometry.grad
+    mu_s, lam_s = solids_viscosities(closures, c, alpha_sn, theta, u_sn, theta_old, grad)
+    sigma_s = (viscous_stress(mu_s, lam_s, strain_rate(u_s, grad))
+               - solids_pressure(closures, c, alpha_s, theta, alpha_sn) * geometry.identity())
     if solids_advection == "upwind-viscosity":
-        sigma_s = sigma_s + upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
+        sigma_s = sigma_s + upwind_stress(a_n, c.rho_s, u_sn, u_s, h, grad)
     elif solids_advection == "supg-dilute-viscosity":
-        sigma_s = sigma_s + dilute_weight(alpha_sn) * upwind_stress(a_n, c.rho_s, u_sn, u_s, h)
+        sigma_s = sigma_s + dilute_weight(alpha_sn) * upwind_stress(a_n, c.rho_s, u_sn, u_s, h, grad)
 
     mu_g = c.mu_g if gas_eddy_viscosity is None else c.mu_g + gas_eddy_viscosity
-    tau_g = gas_stress(alpha_g, mu_g, u_g)
+    tau_g = gas_stress(alpha_g, mu_g, u_g, grad)
     if gas_advection == "upwind-viscosity":
-        tau_g = tau_g + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h)
+        tau_g = tau_g + upwind_stress(alpha_gn, c.rho_g, u_gn, u_g, h, grad)
     gas = phase_momentum_residual(u_g, v_g, p, alpha_g, c.rho_g, tau_g, beta, u_s,
-                                  c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True)
+                                  c.g, dx=dx, u_n=u_gn, alpha_n=alpha_gn, dt=c.dt, advective=True, grad=grad)
     f_g, f_s, g_mix, g_alpha = sources if sources is not None else (None,) * 4
     r_g = gas_strong_residual(u_g, u_gn, p, alpha_g, beta, u_s, c)
     if f_g is not None:
@@ -265,7 +277,7 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
         gas += streamline_upwind(alpha_gn, c.rho_g, alpha_gn * mu_g, beta, u_gn, h, c.dt, v_g, r_g, dx)
     gravity_on_solids = ufl.max_value(alpha_s, 0.0) / a * c.g  # a (alpha_s/a) rho_s g = alpha_s rho_s g
     solids = phase_momentum_residual(u_s, v_s, p, a, c.rho_s, sigma_s, beta, u_g, gravity_on_solids, dx=dx,
-                                     u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True)
+                                     u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True, grad=grad)
     if k_s is not None:
         solids += sink(k_s, u_s, v_s) * dx
     if f_s is not None:
@@ -295,7 +307,7 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
             tau = stabilisation_parameter(alpha_gn, c.rho_g, mu_g, beta, h, c.dt)
         mixture += pressure_stabilisation(tau, r_g, q, dx)
     transport = (alpha_s - alpha_sn) / c.dt * r * dx + upwind_flux_form(alpha_s, r, u_s, ds_outflow,
-                                                                         reconstruction=reconstruction)
+                                                                         reconstruction=reconstruction, dS=dS)
     if g_mix is not None:
         mixture -= g_mix * q * dx
     if g_alpha is not None:

@@ -46,6 +46,7 @@ from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.solids_pressure import solids_pressure_lun
 from tfm.closures.strain_rate import strain_rate
 from tfm.coupled_forms import exchange_coefficient, momentum_fraction
+from tfm.form_geometry import PLANAR
 from tfm.params import JohnsonJacksonWall
 from tfm.solids_continuity import upwind_flux_form
 from tfm.theta_bounds import theta_cap
@@ -71,10 +72,11 @@ class GranularEnergyStep:
     the DG0 Function holding Theta^n on entry and Theta^(n+1) after ``step``; ``c``: its constants;
     ``pde``: tfm.params.GranularTemperaturePDE; ``ds``: the tagged boundary measure; ``wall_velocity``:
     the velocity u_w of the WALL facets (a Function; None: at rest), against which the Johnson-Jackson
-    slip u_s - u_w is measured."""
+    slip u_s - u_w is measured; ``geometry``: the coordinates' operators (tfm.form_geometry), whose
+    measures ``dx`` and ``ds`` already are (weighted by 2 pi r when axisymmetric)."""
 
     def __init__(self, w, w_n, theta, c, closures, pde, solids_wall, ds, dx=ufl.dx, front_back_gap=None,
-                 wall_velocity=None):
+                 wall_velocity=None, geometry=PLANAR):
         self.theta = theta
         Q = theta.function_space
         T, v = ufl.TrialFunction(Q), ufl.TestFunction(Q)
@@ -88,15 +90,16 @@ class GranularEnergyStep:
         args = (a, c.rho_s, c.d, th_n, c.e, g0)
         mu = VISCOSITIES[closures.granular_viscosity](*args)
         lam = bulk_viscosity_lun(*args) if closures.bulk_viscosity is not None else 0.0 * a
-        D = strain_rate(u_s)
+        D = strain_rate(u_s, geometry.grad)
         viscous_production = ufl.inner(viscous_stress(mu, lam, D), D)
         pressure_per_theta = solids_pressure_lun(a, c.rho_s, 1.0, c.e, g0)
-        div_u = ufl.div(u_s)
+        div_u = geometry.div(u_s)
+        dS = geometry.measure(ufl.dS)
         beta = exchange_coefficient(closures, c, alpha_s, u_g, u_s)
 
         form = (1.5 * c.rho_s * (a * T - a_n * th_n) / c.dt * v * dx
-                + 1.5 * c.rho_s * upwind_flux_form(a * T, v, u_s, ds(tags.OUTLET))
-                + ufl.avg(k) * ufl.jump(T) * ufl.jump(v) / centre_distance(Q.mesh) * ufl.dS
+                + 1.5 * c.rho_s * upwind_flux_form(a * T, v, u_s, ds(tags.OUTLET), dS=dS)
+                + ufl.avg(k) * ufl.jump(T) * ufl.jump(v) / centre_distance(Q.mesh) * dS
                 + (dissipation_coefficient(a, c.rho_s, c.d, c.e, g0) * ufl.sqrt(th_n) + 3.0 * beta
                    + pressure_per_theta * ufl.max_value(div_u, 0.0)) * T * v * dx
                 - (viscous_production + pressure_per_theta * th_n * ufl.max_value(-div_u, 0.0)) * v * dx)

@@ -1,4 +1,5 @@
-"""Finite-element values (at cell centres or CG1 nodes) onto a regular (x, z) grid of points.
+"""Finite-element values (at cell centres or CG1 nodes) onto a regular (x, z) grid of points, and a
+Function's values at given points (``point_values``).
 
     sampler = GridSampler(points, x, z, inside=grid_inside(mesh, x, z))
     grid = sampler(values)            # (len(z), len(x)); NaN where ``inside`` is False
@@ -77,3 +78,24 @@ def sample_on_grid(centres, values, x, z):
     """Values at the points ``centres`` -> array (len(z), len(x)) on the regular grid x (columns),
     z (rows): linear inside the convex hull of the points, nearest point outside it."""
     return GridSampler(centres, x, z)(values)
+
+
+def point_values(function, points):
+    """Values of a dolfinx Function (or a sub-function of a mixed one) at (n, 2) points of one process's
+    mesh (serial verification cases): (n,) for a scalar, (n, k) for a k-vector. A point outside the
+    mesh raises ValueError."""
+    from dolfinx import geometry
+
+    mesh = function.function_space.mesh
+    pts = np.zeros((len(points), 3))
+    pts[:, :2] = np.asarray(points, float)[:, :2]
+    tree = geometry.BoundingBoxTree(mesh, mesh.topology.dim)
+    cells = geometry.compute_colliding_cells(mesh, geometry.compute_collisions(tree, pts), pts)
+    first = []
+    for i in range(len(pts)):
+        links = cells.links(i)
+        if len(links) == 0:
+            raise ValueError(f"point {pts[i, :2]} lies outside the mesh")
+        first.append(links[0])
+    values = function.eval(pts, np.asarray(first, dtype=np.int32))
+    return values[:, 0] if values.shape[1] == 1 else values

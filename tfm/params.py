@@ -322,6 +322,10 @@ class TimeStepping:
             _fail(self, "dt_min", f"must not exceed dt ({self.dt})", self.dt_min)
 
 
+COORDINATES = ("planar", "axisymmetric")
+"""The coordinates of the TFM's forms (TFMParams.coordinates; their operators: tfm.form_geometry)."""
+
+
 @dataclass(frozen=True)
 class TFMParams:
     """Everything the TFM engine needs besides the mesh. gravity (m/s2) points along -y."""
@@ -354,6 +358,11 @@ class TFMParams:
     (the Hele-Shaw cell) or 'turbulent' (Dean's channel friction); None: none on the gas."""
     gas_turbulence: Optional[GasKEpsilon] = None
     """The gas's k-epsilon model (coupling.turbulence.gas_model), or None: a laminar gas (nothing of it is built)."""
+    coordinates: str = "planar"
+    """The coordinates of the mesh, one of tfm.form_geometry.COORDINATES: 'planar' (x, z; integrals per
+    metre of depth) or 'axisymmetric' (r, z on the half plane r >= 0 with its axis tagged
+    meshes.tags.AXIS; the cylindrical forms of tfm.form_geometry, integrals over the volume of
+    revolution)."""
 
     def __post_init__(self):
         for name, kind in (("particles", Particles), ("gas", Gas), ("closures", Closures),
@@ -376,6 +385,14 @@ class TFMParams:
             _choice(self, "front_back_gas", FRONT_BACK_GAS_LAWS)
         if self.gas_turbulence is not None and not isinstance(self.gas_turbulence, GasKEpsilon):
             _fail(self, "gas_turbulence", "must be a GasKEpsilon or None", self.gas_turbulence)
+        _choice(self, "coordinates", COORDINATES)
+        if self.coordinates == "axisymmetric":
+            if self.front_back_gap is not None:
+                _fail(self, "front_back_gap", "must be None in axisymmetric coordinates (front and back walls "
+                      "belong to a pseudo-2D slot)", self.front_back_gap)
+            if self.gas_turbulence is not None:
+                _fail(self, "gas_turbulence", "must be None in axisymmetric coordinates (the k-epsilon gas is "
+                      "planar so far)", self.gas_turbulence)
         value = self.initial_alpha_s
         if not (_number(value) and 0 <= value <= self.particles.alpha_max):
             _fail(self, "initial_alpha_s", f"must lie in [0, alpha_max = {self.particles.alpha_max}]", value)

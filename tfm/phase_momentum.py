@@ -18,24 +18,27 @@ is integrable as written (tests/tfm/test_flow_mms.py: P2-P1, orders 3/2/2 in h).
 import ufl
 
 
-def gas_stress(alpha, mu, u):
-    """tau = alpha mu (grad u + grad u^T - 2/3 div(u) I)."""
-    dim = u.ufl_shape[0]
-    return alpha * mu * (ufl.grad(u) + ufl.grad(u).T - 2.0 / 3.0 * ufl.div(u) * ufl.Identity(dim))
+def gas_stress(alpha, mu, u, grad=ufl.grad):
+    """tau = alpha mu (grad u + grad u^T - 2/3 div(u) I), div u = tr grad u; ``grad`` the gradient of
+    the coordinates (tfm.form_geometry: 3x3 with its hoop component in axisymmetric forms)."""
+    g = grad(u)
+    return alpha * mu * (g + g.T - 2.0 / 3.0 * ufl.tr(g) * ufl.Identity(g.ufl_shape[0]))
 
 
 def phase_momentum_residual(u, v, p, alpha, rho, stress, beta, u_other, gravity, dx=ufl.dx,
-                            u_n=None, alpha_n=None, dt=None, advective=False):
+                            u_n=None, alpha_n=None, dt=None, advective=False, grad=ufl.grad):
     """Residual of the momentum balance of the module docstring (steady when dt is None).
 
     ``stress`` is the phase's viscous stress tensor (``gas_stress`` or the solids' tau_s - p_s I).
     ``advective=True`` uses the form that continuity makes equivalent,
     alpha rho [(u - u^n)/dt + (grad u) u]: its discrete kinetic energy does not grow where the
     discrete velocity converges (div u < 0), which the divergence form's alpha rho u div u term does
-    for a phase whose own continuity is not imposed on the velocity space (the solids)."""
+    for a phase whose own continuity is not imposed on the velocity space (the solids).
+    ``grad``: the gradient of the test function the stress is contracted with (tfm.form_geometry;
+    the advection's gradient is the (r, z) plane's in either coordinates)."""
     if advective:
         residual = (alpha * rho * ufl.inner(ufl.grad(u) * u, v) * dx
-                    + ufl.inner(stress, ufl.grad(v)) * dx
+                    + ufl.inner(stress, grad(v)) * dx
                     + alpha * ufl.inner(ufl.grad(p), v) * dx
                     + beta * ufl.inner(u - u_other, v) * dx
                     - alpha * rho * ufl.inner(gravity, v) * dx)
@@ -43,7 +46,7 @@ def phase_momentum_residual(u, v, p, alpha, rho, stress, beta, u_other, gravity,
             residual += alpha * rho * ufl.inner(u - u_n, v) / dt * dx
         return residual
     residual = (ufl.inner(ufl.div(alpha * rho * ufl.outer(u, u)), v) * dx
-                + ufl.inner(stress, ufl.grad(v)) * dx
+                + ufl.inner(stress, grad(v)) * dx
                 + alpha * ufl.inner(ufl.grad(p), v) * dx
                 + beta * ufl.inner(u - u_other, v) * dx
                 - alpha * rho * ufl.inner(gravity, v) * dx)

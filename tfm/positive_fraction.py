@@ -9,7 +9,7 @@ limited transport reached -1.0e-8 in 0.0003 s of zhao2008-slot's start). After e
 
     a_k <- max(a_k, 0) (P - D) / P,   D = sum_k A_k max(-a_k, 0),   P = sum_k A_k max(a_k, 0),
 
-with A_k the cell areas: the negatives are set to zero and their volume D is taken from the
+with A_k the cell areas (volumes of revolution in axisymmetric runs): the negatives are set to zero and their volume D is taken from the
 positive cells in proportion to their content, so int alpha_s dx is unchanged to round-off and
 0 <= alpha_s holds exactly. D is at most the Newton tolerance times the number of cells (1e-8 of a
 bed's volume here); the solver sums it (``removed``) for the run's record. This is the clipping
@@ -28,13 +28,14 @@ from mpi4py import MPI
 class PositiveFraction:
     """``apply(array)``: the correction of the module docstring on the alpha_s dofs ``parent_dofs``
     (dofs of the collapsed DG0 space ``Q`` in the mixed vector's local array) of ``array``, in place on
-    the owned dofs; returns D (m2 in 2D, m3 in 3D). The caller scatters the ghosts forward."""
+    the owned dofs; returns D (m2 in 2D, m3 in 3D). The caller scatters the ghosts forward. ``dx``:
+    the measure of the cell sizes A_k (the solver's: 2 pi r weighted, m3, in axisymmetric runs)."""
 
-    def __init__(self, Q, parent_dofs):
+    def __init__(self, Q, parent_dofs, dx=ufl.dx):
         self.comm = Q.mesh.comm
         self.owned = Q.dofmap.index_map.size_local
         self.dofs = np.asarray(parent_dofs)[:self.owned]
-        areas = fem.assemble_vector(fem.form(ufl.TestFunction(Q) * ufl.dx))
+        areas = fem.assemble_vector(fem.form(ufl.TestFunction(Q) * dx))
         self.area = areas.array[:self.owned].copy()
         self.removed = 0.0
 

@@ -8,9 +8,9 @@
 The run's time loop is the studies' run driver (studies.driver.loop); this module is the TFM's side
 of it. Series per accepted step (SERIES, in this order): pressure drop (mean p over the inlet minus
 0 at the outlet, Pa), bed height (2 x the solids centroid height, m: exact for a flat uniform bed),
-solids kinetic energy (int 1/2 alpha_s rho_s |u_s|^2 dx, J per metre of depth), Newton iterations
+solids kinetic energy (int 1/2 alpha_s rho_s |u_s|^2 dx, J per metre of depth, J axisymmetric), Newton iterations
 and dt cuts of the step, the solids volume int alpha_s dx and the cumulative solids outflow through
-the outlet (both m2 per metre of depth: their sum stays at the initial volume,
+the outlet (both m2 per metre of depth, m3 in axisymmetric runs: their sum stays at the initial volume,
 tfm.solids_continuity.outflow_rate_form), the smallest and largest alpha_s and the smallest Theta of
 the accepted state, plus any ``extra_series`` {name: f(solver)} the caller measures.
 
@@ -101,9 +101,9 @@ class _Diagnostics:
         self.inlet_area = fem.assemble_scalar(fem.form(1.0 * ds(tags.INLET)))
         self.p_inlet = fem.form(p * ds(tags.INLET))
         x = ufl.SpatialCoordinate(solver.mesh)
-        self.solids = fem.form(alpha_s * ufl.dx)
-        self.moment = fem.form(alpha_s * x[1] * ufl.dx)
-        self.kinetic = fem.form(0.5 * alpha_s * c.rho_s * ufl.inner(u_s, u_s) * ufl.dx)
+        self.solids = fem.form(alpha_s * solver.dx)
+        self.moment = fem.form(alpha_s * x[1] * solver.dx)
+        self.kinetic = fem.form(0.5 * alpha_s * c.rho_s * ufl.inner(u_s, u_s) * solver.dx)
         self.outflow = fem.form(outflow_rate_form(alpha_s, u_s, ds(tags.OUTLET), solver.reconstruction))
         mesh = solver.mesh
         self.V1 = fem.VectorFunctionSpace(mesh, ("CG", 1))

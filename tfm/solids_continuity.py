@@ -39,18 +39,19 @@ def reconstructed(alpha, reconstruction, side=None):
     return alpha(side) * (1.0 + ufl.dot(slope(side), x - centre(side)))
 
 
-def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None, reconstruction=None):
+def upwind_flux_form(alpha_n, w, u, ds=ufl.ds, alpha_inflow=None, reconstruction=None, dS=ufl.dS):
     """Net outflow of alpha per cell tested with w: the facet terms of the module docstring.
 
     ``w`` may be a component of a mixed test function; ``ds`` is where solids may cross the boundary
     (the whole boundary by default; the coupled solver passes the outlet only, so walls are
     impermeable to the transport whatever the discrete wall velocity). ``reconstruction`` = (s, x_c)
     takes the upwind value from the limited linear reconstruction (``reconstructed``): second order
-    where the field is smooth (numerics.tfm_solids_transport = 'muscl')."""
+    where the field is smooth (numerics.tfm_solids_transport = 'muscl'). ``dS``: the interior facets'
+    measure (weighted by 2 pi r in axisymmetric forms, tfm.form_geometry)."""
     n = ufl.FacetNormal(extract_unique_domain(w))
     un = 0.5 * (ufl.dot(u, n) + abs(ufl.dot(u, n)))
     plus, minus = reconstructed(alpha_n, reconstruction, "+"), reconstructed(alpha_n, reconstruction, "-")
-    form = ((un("+") * plus - un("-") * minus) * ufl.jump(w) * ufl.dS
+    form = ((un("+") * plus - un("-") * minus) * ufl.jump(w) * dS
             + un * reconstructed(alpha_n, reconstruction) * w * ds)
     if alpha_inflow is not None:
         form -= 0.5 * (ufl.dot(u, n) - abs(ufl.dot(u, n))) * alpha_inflow * w * ds

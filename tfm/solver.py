@@ -41,6 +41,8 @@ penalty with zero (WallFreeSlip) or Johnson-Jackson shear c_w u_slip (WallJohnso
 specularity from the old state's slip ratio). The
 solids transport never crosses walls (tfm.solids_continuity), whatever the wall velocity.
 A domain without OUTLET facets is closed: p is pinned to 0 at its highest vertex.
+Axisymmetric runs (params.coordinates, tfm.form_geometry): AXIS u_r = 0 for both phases, every other
+field natural there (the measures' weight 2 pi r vanishes on the axis).
 
 Two verification options (constructor keywords, not scene keys) make a strip one cell wide carry a
 fully developed shear flow (tfm.sheared_strip): ``wall_velocity``, a velocity of the WALL facets
@@ -81,6 +83,7 @@ from tfm.closures.radial_distribution import radial_distribution_lun
 from tfm.closures.strain_rate import strain_rate
 from tfm.closures.granular_viscosity import VISCOSITIES
 from tfm.coupled_forms import artificial_viscosities, coupled_residual, exchange_coefficient, momentum_fraction
+from tfm.form_geometry import form_geometry
 from tfm.front_back_walls import gas_sink_coefficient, solids_sink_coefficient
 from tfm.limited_slopes import LimitedSlopes
 from tfm.positive_fraction import PositiveFraction
@@ -303,12 +306,15 @@ class _NewtonProblem:
 
 
 class TFMSolver:
-    """Coupled TFM on a planar 2D mesh in (x, z) with facet tags of meshes.tags."""
+    """Coupled TFM on a 2D mesh with facet tags of meshes.tags: planar (x, z) or, with
+    params.coordinates 'axisymmetric', the (r, z) half plane of a bed of revolution, whose AXIS facets
+    hold the symmetry condition u_r = 0 of both phases (tfm.form_geometry)."""
 
     def __init__(self, mesh, facet_tags, params: TFMParams, newton_rtol=1e-9, newton_atol=1e-10,
                  newton_max_it=25, gas_wall="no-slip", wall_velocity=None, periodic_sides=None):
         if mesh.topology.dim != 2:
-            raise ValueError(f"TFMSolver is planar 2D for now (mesh has dimension {mesh.topology.dim})")
+            raise ValueError(f"TFMSolver is planar or axisymmetric 2D (mesh has dimension {mesh.topology.dim})")
+        self.geometry = form_geometry(params.coordinates, mesh)
         self.transported_theta = isinstance(params.closures.granular_temperature, GranularTemperaturePDE)
         self.mesh, self.facet_tags, self.params = mesh, facet_tags, params
         if gas_wall not in GAS_WALLS:
@@ -330,8 +336,10 @@ class TFMSolver:
         self._accepted_in_row = 0
         self._inlet_value = None
         self.bcs = self._dirichlet_conditions()
-        ds = ufl.Measure("ds", domain=mesh, subdomain_data=facet_tags)
+        ds = self.geometry.measure(ufl.Measure("ds", domain=mesh, subdomain_data=facet_tags))
         self.ds = ds
+        self.dx = self.geometry.measure(ufl.dx(domain=mesh))
+        """The cell measure of the forms (weighted by 2 pi r when axisymmetric: integrals in m3)."""
         self._inlet_length = mesh.comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ds(tags.INLET))))
         alpha_sn = ufl.split(self.w_n)[3]
         self._inlet_plug_flux = fem.form((1.0 - alpha_sn) * self._inlet_plug[1] * ds(tags.INLET))
@@ -350,7 +358,8 @@ class TFMSolver:
         self.turbulence = self._gas_turbulence() if params.gas_turbulence is not None else None
         residual = coupled_residual(self.w, self.w_n, ufl.TestFunctions(self.W), theta, self.c,
                                     params.closures,
-                                    ufl.dx(metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)}),
+                                    self.geometry.measure(ufl.dx(
+                                        metadata={"quadrature_degree": quadrature_degree(self.velocity_degree)})),
                                     ds(tags.OUTLET), ds, stabilise_pressure=self.velocity_degree == 1,
                                     gas_advection=params.gas_advection, solids_advection=params.solids_advection,
                                     front_back=self._front_back_coefficients(),
@@ -358,7 +367,9 @@ class TFMSolver:
                                     ds_periodic=None if periodic_sides is None else ds(periodic_sides),
                                     pspg_tau=params.pspg_tau,
                                     gas_eddy_viscosity=None if self.turbulence is None
-                                    else self.turbulence.eddy_viscosity) + self._wall_terms(ds)
+                                    else self.turbulence.eddy_viscosity,
+                                    geometry=self.geometry,
+                                    dS=self.geometry.measure(ufl.dS)) + self._wall_terms(ds)
         if periodic_sides is not None:
             residual += self._x_periodic_terms()
         self._refactor = True
@@ -368,8 +379,10 @@ class TFMSolver:
         self._problem = _NewtonProblem(residual, self.w, self.bcs, refresh=self._refresh_factor,
                                        facet_blocks=SOLIDS_FLUX_BLOCKS)
         comm, tdim = mesh.comm, mesh.topology.dim
+        cells = comm.allreduce(mesh.topology.index_map(tdim).size_local, op=MPI.SUM)
         area = comm.allreduce(fem.assemble_scalar(fem.form(1.0 * ufl.dx(domain=mesh))), op=MPI.SUM)
-        self._mean_cell_area = area / comm.allreduce(mesh.topology.index_map(tdim).size_local, op=MPI.SUM)
+        volume = comm.allreduce(fem.assemble_scalar(fem.form(1.0 * self.dx)), op=MPI.SUM)
+        self._mean_cell_area, self._mean_cell_volume = area / cells, volume / cells
         self._newton_settings = (newton_rtol, newton_atol, newton_max_it)
         self._snes_of = {LINE_SEARCHES[0]: self._make_snes(*self._newton_settings, line_search=LINE_SEARCHES[0])}
         self._snes = self._active = self._snes_of[LINE_SEARCHES[0]]
@@ -379,8 +392,10 @@ class TFMSolver:
         if self.transported_theta:
             self.granular_energy = GranularEnergyStep(self.w, self.w_n, self.theta, self.c, params.closures,
                                               params.closures.granular_temperature, params.solids_wall, ds,
-                                              ufl.dx(metadata={"quadrature_degree": 2 * self.velocity_degree}),
-                                              front_back_gap=params.front_back_gap, wall_velocity=self.wall_velocity)
+                                              self.geometry.measure(ufl.dx(
+                                                  metadata={"quadrature_degree": 2 * self.velocity_degree})),
+                                              front_back_gap=params.front_back_gap, wall_velocity=self.wall_velocity,
+                                              geometry=self.geometry)
         else:
             self._theta_expr = fem.Expression(self._algebraic_theta(),
                                               self.theta.function_space.element.interpolation_points())
@@ -394,7 +409,7 @@ class TFMSolver:
         self._courant_expr = fem.Expression(
             ufl.sqrt(ufl.inner(ufl.split(self.w_n)[0], ufl.split(self.w_n)[0])) / ufl.CellDiameter(mesh),
             Q_alpha.element.interpolation_points())
-        self.positivity = PositiveFraction(Q_alpha, self._alpha_dofs)
+        self.positivity = PositiveFraction(Q_alpha, self._alpha_dofs, self.dx)
         self.courant_rate = None
         """gas_courant_rate() of the last accepted state (set in _accept; None after patch_bed or
         load_state): what the next step's CFL limit and the run's record both read."""
@@ -451,6 +466,13 @@ class TFMSolver:
             p_dofs = fem.locate_dofs_geometrical((self.W.sub(2), Q), lambda x: np.isclose(x[1], top))
             p_dofs = [p_dofs[0][:1], p_dofs[1][:1]]
         bcs.append(fem.dirichletbc(zero_p, p_dofs, self.W.sub(2)))
+        if self.params.coordinates == "axisymmetric":   # symmetry on the axis: u_r = 0 (tfm.form_geometry)
+            axis = self._facets(tags.AXIS)
+            for sub in (GAS_VELOCITY, SOLIDS_VELOCITY):
+                radial = self.W.sub(sub).sub(0)
+                V, _ = radial.collapse()
+                bcs.append(fem.dirichletbc(fem.Function(V), fem.locate_dofs_topological((radial, V), fdim, axis),
+                                           radial))
         if self.periodic_sides is not None:   # strong u_y = 0 on the strip's walls (module docstring)
             slipping = ([GAS_VELOCITY] if self.gas_wall_slip else []) + ([] if no_slip_solids else [SOLIDS_VELOCITY])
             for sub in slipping:
@@ -587,12 +609,13 @@ class TFMSolver:
         return rows
 
     def _block_scales(self):
-        """Size of one term of each block's equation per row, on a mean cell of area A
-        (tfm.block_convergence): momentum rho_s g A, mixture u_in sqrt(A), continuity alpha_max A / dt."""
-        A, p = self._mean_cell_area, self.params
-        momentum = p.particles.rho_s * max(p.gravity, 1.0) * A
-        return {"u_g": momentum, "u_s": momentum, "p": max(p.inlet.velocity, 1e-3) * np.sqrt(A),
-                "alpha_s": p.particles.alpha_max * A / float(self.c.dt.value)}
+        """Size of one term of each block's equation per row, on a mean cell of area A and of measure V
+        in the forms' measure (V = A planar, the mean 2 pi r A axisymmetric; tfm.block_convergence):
+        momentum rho_s g V, mixture u_in V / sqrt(A), continuity alpha_max V / dt."""
+        A, V, p = self._mean_cell_area, self._mean_cell_volume, self.params
+        momentum = p.particles.rho_s * max(p.gravity, 1.0) * V
+        return {"u_g": momentum, "u_s": momentum, "p": max(p.inlet.velocity, 1e-3) * V / np.sqrt(A),
+                "alpha_s": p.particles.alpha_max * V / float(self.c.dt.value)}
 
     def _refresh_factor(self):
         """True when the preconditioner should be refactorised from the current Jacobian (first use,
@@ -621,7 +644,7 @@ class TFMSolver:
         else:
             g0 = radial_distribution_lun(a, c.alpha_max)
             beta = exchange_coefficient(self.params.closures, c, alpha_s, u_g, u_s)
-        theta = algebraic_granular_temperature(a, c.rho_s, c.d, c.e, g0, strain_rate(u_s), beta)
+        theta = algebraic_granular_temperature(a, c.rho_s, c.d, c.e, g0, strain_rate(u_s, self.geometry.grad), beta)
         cap = theta_cap(alpha_s, ufl.min_value)
         theta = ufl.conditional(ufl.gt(alpha_s, THETA_ALPHA_MIN), ufl.min_value(theta, cap), 0.0)
         return theta + THETA_FLOOR if implicit else theta

@@ -472,6 +472,58 @@ def front_back_poiseuille(gap=0.01, viscosity=1e-3, velocity=0.2, turbulent_gap=
                    "expected: C_f rho U^2 L / D, C_f = 0.073 Re^-1/4 (Dean 1978)", tolerance=1e-3)]
 
 
+def pipe_flow(radius=0.005, height=0.06, viscosity=1e-3, velocity=0.2, density=1.0, cells=(6, 36), steps=60,
+              dt=2e-3):
+    """Gas alone (solids fraction 0) driven up a pipe of ``radius`` by a plug inlet of mean speed
+    ``velocity``, no-slip wall, through the whole axisymmetric solver (TFMParams.coordinates
+    'axisymmetric', P2-P1, the production forms), ``steps`` steps of ``dt`` from rest: the flow is
+    developed after some R^2/nu (60 steps of 2e-3 s are 4.8 of them here). Returns the solver at the
+    last step."""
+    from meshes.rectangle import tagged_rectangle
+    from tfm.params import Closures, Gas, GranularTemperatureAlgebraic, Inlet, TFMParams, TimeStepping, WallFreeSlip
+    from tfm.solver import TFMSolver
+    msh, facet_tags = tagged_rectangle(radius, height, cells[0], cells[1], axis=True)
+    params = TFMParams(closures=Closures(granular_temperature=GranularTemperatureAlgebraic()),
+                       gas=Gas(rho_g=density, mu_g=viscosity), solids_wall=WallFreeSlip(),
+                       inlet=Inlet(velocity=velocity), time=TimeStepping(dt=dt, t_end=1.0), initial_alpha_s=0.0,
+                       bed_height=1e-3, element="P2-P1", coordinates="axisymmetric")
+    solver = TFMSolver(msh, facet_tags, params)
+    solver.patch_bed()
+    for _ in range(steps):
+        solver.step()
+    return solver
+
+
+def pipe_poiseuille(radius=0.005, viscosity=1e-3, velocity=0.2, density=1.0):
+    """Developed laminar pipe flow through the axisymmetric solver (``pipe_flow``) against
+    Hagen-Poiseuille (Batchelor 1967, Sec. 4.2): u_z(r) = 2 U (1 - r^2/R^2) and
+    -dp/dz = 8 mu U / R^2 + rho g (the hydrostatic part added), each to 1e-3. Both are in the P2-P1
+    spaces exactly, so what is measured is whether the cylindrical operators and the 2 pi r weights of
+    tfm.form_geometry give the pipe's equations: in planar coordinates the same forms give the
+    plane channel (centre speed 1.5 U, 12 mu U / W^2 for a channel of width W = 2R)."""
+    from tfm.grid_sampling import point_values
+    height, g = 0.06, 9.81
+    solver = pipe_flow(radius, height, viscosity, velocity, density)
+    u_g = solver.w_n.sub(0).collapse()
+    p = solver.w_n.sub(2).collapse()
+    r = np.linspace(0.0, radius, 11)
+    profile = point_values(u_g, np.column_stack([r, np.full_like(r, height / 2)]))[:, 1]
+    exact = 2.0 * velocity * (1.0 - (r / radius) ** 2)
+    low, high = height / 3, 2 * height / 3
+    p_low, p_high = point_values(p, [[0.0, low], [0.0, high]])
+    gradient = (p_low - p_high) / (high - low)
+    expected = 8.0 * viscosity * velocity / radius ** 2 + density * g
+    reynolds = density * velocity * 2 * radius / viscosity
+    note = (f"gas alone, R {radius:g} m, mu {viscosity:g} Pa s, U {velocity:g} m/s (Re {reynolds:.2g}), pipe "
+            f"{height:g} m, P2-P1 on 6 x 36 x 2 cells, 60 steps of 2e-3 s")
+    return [record("centreline gas velocity at mid-height", profile[0], 2.0 * velocity, "m/s",
+                   note + "; expected: 2 U (Hagen-Poiseuille)", tolerance=1e-3),
+            record("largest |u_z - 2U(1 - r^2/R^2)| / 2U at mid-height", float(np.max(np.abs(profile - exact))) /
+                   (2.0 * velocity), 0.0, "-", note + "; 11 radii", tolerance=1e-3),
+            record(f"-dp/dz on the axis, z {low:g} to {high:g} m", gradient, expected, "Pa/m",
+                   note + "; expected: 8 mu U / R^2 + rho g (Hagen-Poiseuille plus hydrostatics)", tolerance=1e-3)]
+
+
 # ----------------------------------------------------------------------------- sheared strip
 COUETTE_CELLS = (16, 32, 64)
 """Cells across the gap of the granular Couette case."""
@@ -622,18 +674,19 @@ PRODUCTION_TIME_ORDER = 1.0
 
 
 def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg", solids_transport="muscl",
-                   pspg_tau="steady"):
+                   pspg_tau="steady", coordinates="planar", sizes=(8, 16, 32)):
     """The production step (tfm.production_mms: both phases, time dependent, advective, the
     stabilisation and transport zhao2008-slot runs with: gas SUPG, solids SUPG outside the dilute
     limit, the vertex-limited reconstruction, the dt-free PSPG parameter) against its manufactured
-    solution: observed orders in
-    space (N 16 -> 32, dt 5e-4 s over 0.005 s) and in time (self-convergence on N 16, dt = 0.2 s / 16
-    -> / 32), each within 0.2 of the expected order (the pressure's one-sided)."""
+    solution: observed orders in space (N ``sizes``, dt 5e-4 s over 0.005 s; the order of the last
+    two) and in time (self-convergence on N 16, dt = 0.2 s / 16 -> / 32), each within 0.2 of the
+    expected order (the pressure's one-sided). ``coordinates``: 'planar' or 'axisymmetric'
+    (tfm.form_geometry; the (r, z) fields of tfm.production_mms)."""
     from tfm.params import TFMParams
     from tfm.production_mms import FIELDS, space_orders, time_orders
     params = TFMParams(element="P1-P1", solids_advection=solids_advection, gas_advection=gas_advection,
-                       solids_transport=solids_transport, pspg_tau=pspg_tau)
-    errors, space = space_orders((8, 16, 32), dt=5e-4, t_end=0.005, params=params)
+                       solids_transport=solids_transport, pspg_tau=pspg_tau, coordinates=coordinates)
+    errors, space = space_orders(sizes, dt=5e-4, t_end=0.005, params=params)
     diffs, time = time_orders(16, (8, 16, 32), 0.2, params=params)
     records = []
     for col, name in enumerate(FIELDS):
@@ -641,16 +694,25 @@ def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg
         tolerance = 0.2 / expected
         if name == "p" and space[-1, col] >= expected - 0.2:
             tolerance = max(tolerance, abs(space[-1, col] - expected) / expected)
-        records.append(record(f"{name} order in h, N 16->32", space[-1, col], expected, "-",
-                              "L2 errors on N = 8, 16, 32: " + ", ".join(f"{e:.3e}" for e in errors[:, col])
+        records.append(record(f"{name} order in h, N {sizes[-2]}->{sizes[-1]}", space[-1, col], expected, "-",
+                              f"{coordinates}; L2 errors on N = " + ", ".join(map(str, sizes)) + ": "
+                              + ", ".join(f"{e:.3e}" for e in errors[:, col])
                               + f"; gas {gas_advection}, solids {solids_advection}, transport {solids_transport}, "
                               f"PSPG tau {pspg_tau}",
                               tolerance=tolerance))
     for col, name in enumerate(FIELDS):
         records.append(record(f"{name} order in dt, T/16->T/32", time[-1, col], PRODUCTION_TIME_ORDER, "-",
-                              "differences between dt and dt/2 on N = 16: "
+                              f"{coordinates}; differences between dt and dt/2 on N = 16: "
                               + ", ".join(f"{d:.3e}" for d in diffs[:, col]), tolerance=0.2))
     return records
+
+
+def production_mms_axisymmetric():
+    """``production_mms`` in the (r, z) half plane with its axis (tfm.production_mms): the cylindrical
+    operators, hoop stresses, 2 pi r weights and the axis condition of tfm.form_geometry and
+    tfm.solver. On N 16 -> 32 the gas velocity's order is still rising (1.62 on 8 -> 16, 1.78 on
+    16 -> 32, 1.92 on 32 -> 64, measured 2026-12-24), so its sizes are 16, 32, 64."""
+    return production_mms(coordinates="axisymmetric", sizes=(16, 32, 64))
 
 
 def flow_mms_p1(coarsest=None, levels=None):
@@ -665,7 +727,9 @@ CASES = {
     "closures": closures,
     "solids_mass_closed_box": solids_mass_closed_box,
     "front_back_poiseuille": front_back_poiseuille,
+    "pipe_poiseuille": pipe_poiseuille,
     "production_mms": production_mms,
+    "production_mms_axisymmetric": production_mms_axisymmetric,
     "homogeneous_shear": homogeneous_shear,
     "granular_couette": granular_couette,
     "minimum_fluidisation": minimum_fluidisation,

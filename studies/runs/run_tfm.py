@@ -13,7 +13,8 @@ driver's (studies.driver.loop); this module is the TFM's adapter to it (TFMRun):
    the CFD-DEM side (studies.runs.particle_averages.bed_height: the top of the highest grid row whose
    mean solids fraction exceeds half the packed value, here numerics.tfm_initial_fraction) on the
    solids fraction sampled onto the averaging grid; particle_kinetic_energy is
-   int 1/2 alpha_s rho_s |u_s|^2 dA of the planar model times geometry.depth (J, the whole bed);
+   int 1/2 alpha_s rho_s |u_s|^2 dA of the planar model times geometry.depth (J, the whole bed; the
+   axisymmetric model's integral is over the bed's volume already);
 4. inside the averaging window, the fields of tfm.run averaged over time and sampled onto the grid
    shared with CFD-DEM (studies.outputs.results.averaging_grid, tfm.grid_sampling; NaN outside the
    mesh): solids fraction; solids velocity and granular temperature phase-weighted (Favre,
@@ -273,7 +274,8 @@ def run_scene(scene, out, resume=False, log=print):
     return drive(scene, out, TFMRun(scene, params, scene.walls.gas), resume=resume, log=log)
 
 
-SPOUT_REGION = "|x| <= geometry.inlet_width, 0 < z <= H0 (the static bed height)"
+SPOUT_REGION = ("|x| <= the inlet's width (geometry.inlet_width, or inlet_diameter of a conical bed), "
+                "0 < z <= H0 (the static bed height)")
 """Where run.json averages the viscosities for ``spout_viscosity_ratio``."""
 
 
@@ -282,8 +284,9 @@ def spout_viscosity_ratio(scene, ds):
     artificial solids viscosities (Pa s) and their ratio artificial / kinetic; None without them."""
     if "solids_viscosity_kinetic" not in ds:
         return None
+    from ..scene.meshing import inlet_size
     from ..scene.tfm_params import static_bed_height
-    inside = (abs(ds["x"]) <= scene.geometry.inlet_width) & (ds["z"] > 0.0) & (ds["z"] <= static_bed_height(scene))
+    inside = (abs(ds["x"]) <= inlet_size(scene)) & (ds["z"] > 0.0) & (ds["z"] <= static_bed_height(scene))
     kinetic = float(ds["solids_viscosity_kinetic"].where(inside).mean())
     artificial = float(ds["solids_viscosity_artificial"].where(inside).mean())
     return {"region": SPOUT_REGION, "kinetic_pa_s": kinetic, "artificial_pa_s": artificial,
@@ -294,10 +297,14 @@ def _result_dataset(scene, result, fields, x, z, cells, scene_toml):
     """The results-schema Dataset of a finished run (module docstring, items 3-4)."""
     from ..outputs import results
     s = result.series
+    axisymmetric = result.solver.params.coordinates == "axisymmetric"
+    depth = 1.0 if axisymmetric else scene.geometry.depth   # the axisymmetric integrals are over the volume
     series = {"pressure_drop": s["pressure_drop"], "bed_height": s["dense_bed_height"],
-              "particle_kinetic_energy": s["solids_kinetic_energy"] * scene.geometry.depth}
+              "particle_kinetic_energy": s["solids_kinetic_energy"] * depth}
     attrs = {
-        "tfm_model": "planar 2D two-fluid model in (x, z), per unit depth; kinetic energy times geometry.depth",
+        "tfm_model": ("axisymmetric 2D two-fluid model in (r, z), integrals over the bed's volume of revolution"
+                      if axisymmetric else
+                      "planar 2D two-fluid model in (x, z), per unit depth; kinetic energy times geometry.depth"),
         "tfm_granular_temperature": ("transported, DG0 step after each momentum step (effect granular-temperature-pde)"
                                      if result.solver.transported_theta else
                                      "algebraic (effect granular-temperature-algebraic)"),

@@ -42,8 +42,8 @@ cutting failed steps (tfm.solver), not by a CFL number. H0 is particles.bed_heig
 particles.count at particles.static_fraction (studies.scene.derived, as `spoutbed check` prints it).
 
 What the engine cannot do is refused here, before any meshing, as studies.errors.NotAvailable
-(exit 3) naming the scene key: geometries other than the planar pseudo-2D slot (geometry.kind
-'axisymmetric' and '3d'), drag laws without a definition in coupling.closures.drag. Nothing is ever
+(exit 3) naming the scene key: geometries other than the planar pseudo-2D slot and the axisymmetric
+conical bed (geometry.kind '3d'), drag laws without a definition in coupling.closures.drag. Nothing is ever
 replaced silently. Values the engine rejects (e.g. an initial fraction
 above the packing limit) are SceneErrors naming the scene key.
 """
@@ -58,8 +58,9 @@ from ..errors import NotAvailable, SceneError
 DT_MIN_FRACTION = 1e-3
 """The smallest dt a failed step may be cut to, as a fraction of numerics.dt_gas (ten halvings)."""
 
-PLANAR_KINDS = ("pseudo2d",)
-"""geometry.kind values the planar 2D coupled solver (tfm.solver.TFMSolver) can run."""
+COORDINATES = {"pseudo2d": "planar", "axisymmetric": "axisymmetric"}
+"""geometry.kind -> the coordinates (tfm.params.TFMParams.coordinates) of the 2D coupled solver
+(tfm.solver.TFMSolver) that runs it: the slot's plane, the conical bed's (r, z) half plane."""
 
 _KEYS = {
     ("Particles", "d"): "particles.diameter", ("Particles", "rho_s"): "particles.density",
@@ -120,11 +121,11 @@ def _in_group(effects, group):
 
 
 def check_geometry(scene):
-    """NotAvailable unless the planar coupled solver can mesh-and-run the scene's geometry."""
+    """NotAvailable unless the 2D coupled solver can mesh-and-run the scene's geometry."""
     g = scene.geometry
-    if g.kind not in PLANAR_KINDS:
-        raise NotAvailable(f"geometry.kind = '{g.kind}': the TFM runs planar 2D meshes only so far "
-                           f"(geometry.kind 'pseudo2d' of the slot family); the axisymmetric and 3D forms "
+    if g.kind not in COORDINATES:
+        raise NotAvailable(f"geometry.kind = '{g.kind}': the TFM runs 2D meshes only so far (geometry.kind "
+                           f"'pseudo2d' of the slot family, 'axisymmetric' of the conical one); the 3D forms "
                            f"of tfm/ have not landed. Nothing was written")
 
 
@@ -242,4 +243,5 @@ def tfm_params(scene) -> tp.TFMParams:
                                        solids_transport=n.tfm_solids_transport,
                                        front_back_gap=front_back_gap(scene), front_back_gas=front_back_gas(scene),
                                        gas_turbulence=gas_turbulence(scene),
+                                       coordinates=COORDINATES[scene.geometry.kind],
                                        bed_height=static_bed_height(scene)))

@@ -30,12 +30,12 @@ def test_check_derives_count_from_bed_height(capsys):
 
 
 def test_run_tfm_refuses_what_the_engine_lacks(tmp_path, capsys):
-    """The axisymmetric conical scene needs the axisymmetric TFM, which has not landed: exit 3, one
-    line naming the key, nothing written."""
+    """A 3D conical bed needs the 3D TFM, which has not landed: exit 3, one line naming the key,
+    nothing written."""
     out = tmp_path / "run"
-    assert main(["run", "conical", "--model", "tfm", "--out", str(out)]) == 3
+    assert main(["run", "conical", "--model", "tfm", "--out", str(out), "--set", "geometry.kind=3d"]) == 3
     err = capsys.readouterr().err
-    assert "geometry.kind = 'axisymmetric'" in err and "Nothing was written" in err and not out.exists()
+    assert "geometry.kind = '3d'" in err and "Nothing was written" in err and not out.exists()
     assert len(err.strip().splitlines()) == 1
 
 

@@ -51,3 +51,24 @@ def test_observed_order_with_the_transient_pspg_parameter(transient_tau_records,
 def test_gas_velocity_order_in_time_with_the_transient_pspg_parameter(transient_tau_records):
     r = transient_tau_records["u_g order in dt, T/16->T/32"]
     assert r["rel_error"] <= r["tolerance"], r
+
+
+@pytest.fixture(scope="module")
+def axisymmetric_records():
+    from tfm.verification import production_mms_axisymmetric
+    return {r["name"]: r for r in production_mms_axisymmetric()}
+
+
+@pytest.mark.parametrize("name", ["u_g order in h, N 32->64", "u_s order in h, N 32->64",
+                                  "alpha_s order in h, N 32->64", "p order in h, N 32->64",
+                                  "u_g order in dt, T/16->T/32", "u_s order in dt, T/16->T/32",
+                                  "alpha_s order in dt, T/16->T/32", "p order in dt, T/16->T/32"])
+def test_observed_order_axisymmetric(axisymmetric_records, name):
+    """The same step in the (r, z) half plane (tfm/form_geometry.py: hoop stresses, 2 pi r weights,
+    u_r = 0 on the axis), its sources from the cylindrical operators typed in tfm/production_mms.py
+    (measured 2026-12-24: u_g 1.92, u_s 2.00, alpha_s 1.00, p 2.18 in h on N 32 -> 64; 1.05, 1.10,
+    1.00, 1.13 in dt). Halving the hoop strain u_r/r in tfm/form_geometry.py fails u_g, u_s and p in h
+    (0.84, -0.11, -0.04)."""
+    r = axisymmetric_records[name]
+    print(f"\n{name}: {r['measured']:.3f} (expected {r['expected']:g}); {r['note']}")
+    assert r["rel_error"] <= r["tolerance"], r

@@ -2,9 +2,10 @@
 import ufl
 
 
-def strain_rate(u):
-    """D = 1/2 (grad u + grad u^T)."""
-    return ufl.sym(ufl.grad(u))
+def strain_rate(u, grad=ufl.grad):
+    """D = 1/2 (grad u + grad u^T); ``grad`` the gradient of the coordinates (tfm.form_geometry: 3x3
+    with D_thth = u_r/r in axisymmetric forms)."""
+    return ufl.sym(grad(u))
 
 
 def second_invariant_deviatoric(D, trace=None):
