@@ -19,7 +19,11 @@ buoyant weight per unit area. Here:
   U_ms = (d/D_c) (D_i/D_c)^(1/3) sqrt(2 g H (rho_s - rho_g)/rho_g), for a bed of depth H in a column
   of diameter D_c spouted through an orifice of diameter D_i (conical-cylindrical beds, D_c up to
   about 0.6 m; Mathur & Epstein 1974, Eq. 4.1). A slot bed takes its widths for the diameters, an
-  extension of the correlation's range, not a result of it.
+  extension of the correlation's range, not a result of it;
+- ``mcnab_spout_diameter``: the mean spout diameter of McNab (1972),
+  D_s = 2.0 G^0.49 D_c^0.68 / rho_b^0.41 in SI units (D_s, D_c in m, G = rho_g U the gas's
+  superficial mass flux over the column in kg/(m2 s), rho_b the bed's bulk density in kg/m3;
+  Epstein & Grace 2011, ch. 5), for round conical-cylindrical beds.
 """
 from __future__ import annotations
 
@@ -53,6 +57,11 @@ def wen_yu_minimum_fluidisation(d, rho_s, rho_g, mu_g, g=9.81):
     ar = archimedes_number(d, rho_s, rho_g, mu_g, g)
     re = WEN_YU_C2 * ar / (math.sqrt(WEN_YU_C1 ** 2 + WEN_YU_C2 * ar) + WEN_YU_C1)   # the same, no cancellation
     return re * mu_g / (rho_g * d)
+
+
+def mcnab_spout_diameter(mass_flux, column_diameter, bulk_density):
+    """D_s (m) of McNab (1972): D_s = 2.0 G^0.49 D_c^0.68 / rho_b^0.41 (module docstring; SI units)."""
+    return 2.0 * mass_flux ** 0.49 * column_diameter ** 0.68 / bulk_density ** 0.41
 
 
 def mathur_gishler_minimum_spouting(d, column_diameter, orifice_diameter, bed_depth, rho_s, rho_g, g=9.81):

@@ -176,7 +176,22 @@ def summary(run, data) -> dict:
             ref = experiment.experimental_reference(d, ds.attrs["scene_name"], key)
             if ref is not None:
                 row[f"{key}_measured"] = ref.value
+    row["spout_width_mcnab"] = mcnab_spout_width(runs.scene_table(ds))
     return row
+
+
+def mcnab_spout_width(table) -> float:
+    """McNab's (1972) spout diameter for a round bed (coupling.closures.fluidisation), from the scene:
+    G = rho_g u_in (D_i/D_c)^2, the gas's superficial mass flux over the column, and the bulk density
+    rho_s particles.static_fraction; NaN for a slot (the correlation is for round beds)."""
+    from coupling.closures.fluidisation import mcnab_spout_diameter
+    from ..scene.scene import scene_from_table
+    scene = scene_from_table(table)
+    g, p = scene.geometry, scene.particles
+    if g.family != "conical":
+        return math.nan
+    flux = scene.gas.density * scene.operating.inlet_velocity * (g.inlet_diameter / g.column_diameter) ** 2
+    return mcnab_spout_diameter(flux, g.column_diameter, p.density * p.static_fraction)
 
 
 SIGNIFICANCE = 2.0
@@ -268,6 +283,7 @@ def table_columns(data):
              C("max_velocity_error", "maximum velocity error", "-", "+.3f"),
              C("spout_width", "spout width at H0/2", "m", ".4f"),
              C("spout_width_se", "standard error", "m", ".2g"),
+             C("spout_width_mcnab", "McNab (1972) spout diameter, round beds", "m", ".4f"),
              C("z_spout_width", "height of the spout width", "m", ".4f"),
              C("spout_centre", "spout centre x at H0/2", "m", "+.4f"),
              C("spout_centre_se", "standard error", "m", ".2g"),
