@@ -232,15 +232,15 @@ class TFMRun:
         part = slice(len(series["dt"]) - steps, None)
         newton, cuts, dts = series["newton_iterations"][part], series["cuts"][part], series["dt"][part]
         return dict(
-            dofs=int(self.dofs), element=params.element, mpi_ranks=self.comm.size,
+            dofs=int(self.dofs), element=params.element, coordinates=params.coordinates, mpi_ranks=self.comm.size,
             mesh_ratio=self.scene.numerics.mesh_ratio, dt_max_s=params.time.dt, dt_min_s=params.time.dt_min,
             dt_mean_s=float(np.mean(dts)) if steps else None, dt_smallest_used_s=float(np.min(dts)) if steps else None,
             newton_iterations=int(np.sum(newton)), newton_per_step=float(np.mean(newton)) if steps else None,
             dt_cuts=int(np.sum(cuts)), lu_factorisations=int(solver.factorisations),
             line_search_switches=int(solver.line_search_switches), line_search_last=solver.line_search,
             wall_split_s={k: round(v, 3) for k, v in self.timing.items()},
-            solids_volume_m2_per_m=self.tfm_result.solids_balance(),
-            alpha_s_negatives_removed_m2_per_m=float(solver.positivity.removed),
+            **{f"solids_volume_{volume_unit(params)}": self.tfm_result.solids_balance(),
+               f"alpha_s_negatives_removed_{volume_unit(params)}": float(solver.positivity.removed)},
             alpha_s_range=[float(np.min(series["alpha_s_min"])), float(np.max(series["alpha_s_max"]))] if steps else None,
             theta_min_m2_per_s2=float(np.min(series["theta_min"])) if steps else None,
             drag=params.closures.drag, granular_temperature=params.closures.granular_temperature.effect,
@@ -277,6 +277,11 @@ def run_scene(scene, out, resume=False, log=print):
 SPOUT_REGION = ("|x| <= the inlet's width (geometry.inlet_width, or inlet_diameter of a conical bed), "
                 "0 < z <= H0 (the static bed height)")
 """Where run.json averages the viscosities for ``spout_viscosity_ratio``."""
+
+
+def volume_unit(params):
+    """The unit of the solids volumes of run.json: m2 per metre of depth (planar), m3 (axisymmetric)."""
+    return "m3" if params.coordinates == "axisymmetric" else "m2_per_m"
 
 
 def spout_viscosity_ratio(scene, ds):
