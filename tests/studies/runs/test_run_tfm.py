@@ -126,7 +126,7 @@ def test_solver_failure_keeps_the_checkpoint(tmp_path, monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("args, status, words", [
-    (ALGEBRAIC + ["--set", "geometry.kind=3d", "--set", "numerics.mirror_mesh=false"], 3, ("geometry.kind", "planar 2D")),
+    (ALGEBRAIC + ["--set", "geometry.kind=3d", "--set", "numerics.mirror_mesh=false"], 3, ("geometry.kind", "2D meshes only")),
     (ALGEBRAIC + ["--set", "numerics.end_time=0.5", "--set", "numerics.average_start=1.0"], 2,
      ("numerics.average_start",)),
     (ALGEBRAIC + ["--set", "numerics.tfm_initial_fraction=0.7"], 2, ("numerics.tfm_initial_fraction",)),
@@ -141,10 +141,26 @@ def test_refusals_write_nothing(tmp_path, capsys, args, status, words):
     assert not out.exists()
 
 
-def test_axisymmetric_scene_is_refused(tmp_path, capsys):
+def test_axisymmetric_conical_scene_runs(tmp_path):
+    """The conical scene through the axisymmetric TFM (tfm/form_geometry.py), 2 ms on a coarse mesh:
+    run.json says so and gives the solids volume of the bed of revolution in m3, alpha_s times the
+    cone's frustum (19 -> 152 mm over (R_c - R_i)/tan 30 deg) and the cylinder above it up to H0,
+    computed here; the averaging grid is radial (x >= 0)."""
+    import math
     out = tmp_path / "cone"
-    assert main(["run", "conical", "--model", "tfm", "--out", str(out), *ALGEBRAIC]) == 3
-    assert "axisymmetric" in capsys.readouterr().err and not out.exists()
+    assert main(["run", "conical", "--model", "tfm", "--out", str(out), "--set", "numerics.mesh_ratio=12",
+                 "--set", "numerics.inlet_cells=2", "--set", "numerics.end_time=0.002",
+                 "--set", "numerics.average_start=0.001"]) == 0
+    rec = json.loads((out / "run.json").read_text())
+    assert rec["coordinates"] == "axisymmetric" and "solids_volume_m2_per_m" not in rec
+    r_i, r_c, h0, alpha = 0.0095, 0.076, 0.325, 0.65
+    h_cone = (r_c - r_i) / math.tan(math.radians(30.0))
+    volume = math.pi * h_cone / 3 * (r_i ** 2 + r_i * r_c + r_c ** 2) + math.pi * r_c ** 2 * (h0 - h_cone)
+    # the patched cells are those whose centre lies below H0: a mesh-sized band of the surface
+    assert rec["solids_volume_m3"]["initial"] == pytest.approx(alpha * volume, rel=0.03)
+    assert rec["solids_volume_m3"]["relative_imbalance"] < 1e-12
+    ds = read_result(out / "result.nc")
+    assert float(ds["x"].min()) >= 0.0 and "axisymmetric" in ds.attrs["tfm_model"]
 
 
 def test_a_cfl_bound_below_the_floor_stops_the_run_naming_its_key(tmp_path):
