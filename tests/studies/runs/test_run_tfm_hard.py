@@ -1,6 +1,6 @@
 """Hard cases of the TFM from the scenes (validation runs, `make validate`): seed 001's packed start
-at alpha_s = 0.65 under the full jet, the 85 m/s jet of vila-pseudo2d through its 2 mm orifice, and
-zhao2008-slot on cells of two particle diameters. Each
+at alpha_s = 0.65 under the full jet, the 85 m/s jet of vila-pseudo2d through its 2 mm orifice,
+zhao2008-slot on cells of two particle diameters, and the axisymmetric conical bed. Each
 must run 0.5 s without NaN or a failed step, keep alpha_s >= 0 (to the solver's BOUND_TOL) and
 above alpha_max by no more than the largest gas pressure drop of the run compresses the soft
 packing bound (tfm.closures.frictional_stress.PACKING_STIFFNESS: the 2 s runs of 2026-12-17 stay
@@ -29,7 +29,8 @@ def _check(out):
     load = float(np.nanmax(ds["pressure_drop"].values))
     assert -BOUND_TOL <= lo <= hi <= packing_limit + load / PACKING_STIFFNESS
     assert rec["theta_min_m2_per_s2"] >= 0.0
-    assert rec["solids_volume_m2_per_m"]["relative_imbalance"] < 1e-8
+    volume = rec.get("solids_volume_m2_per_m") or rec["solids_volume_m3"]   # planar or axisymmetric runs
+    assert volume["relative_imbalance"] < 1e-8
     return rec, ds
 
 
@@ -63,3 +64,16 @@ def test_vila_85_m_per_s_jet_half_a_second(tmp_path):
                  "--set", "outputs.snapshot_interval=0.1"]) == 0
     rec, ds = _check(out)
     assert np.nanmax(ds["gas_velocity_z"].values) > 20.0
+
+
+def test_conical_bed_half_a_second(tmp_path):
+    """The conical scene as shipped through the axisymmetric TFM (tfm/form_geometry.py; the algebraic
+    Theta: with the transported one every variant tried stopped within 0.31 s, docs/tfm.md), 0.5 s
+    from the bed patched at 0.65 under the 40 m/s jet."""
+    out = tmp_path / "conical"
+    assert main(["run", "conical", "--model", "tfm", "--out", str(out), "--set", "numerics.end_time=0.5",
+                 "--set", "numerics.average_start=0.25"]) == 0
+    rec, ds = _check(out)
+    assert rec["coordinates"] == "axisymmetric"
+    assert np.nanmax(ds["gas_velocity_z"].values) > 20.0   # the jet enters the bed
+
