@@ -106,14 +106,20 @@ def analyse(out):
 
 
 def _weight_per_area(run, table):
-    """m_s g / A_c: the particles' weight over the column's cross-section (Pa)."""
+    """m_s g / A_c: the weight of the solids the run carries over the column's cross-section (Pa): a
+    TFM run's patched solids volume (run.json: m3 axisymmetric, m2 per metre of depth planar, times
+    geometry.depth) times rho_s, otherwise the scene's particles."""
     from ..runs.dem_bed import particle_count
     from ..scene.coupling_params import GRAVITY
     from ..scene.scene import scene_from_table
-    n = particle_count(scene_from_table(table))
     p, g = table["particles"], table["geometry"]
-    mass = n * p["density"] * math.pi * p["diameter"] ** 3 / 6.0
     area = g["width"] * g["depth"] if g["family"] == "slot" else math.pi * g["column_diameter"] ** 2 / 4.0
+    if "solids_volume_m3" in run.cost:
+        mass = run.cost["solids_volume_m3"]["initial"] * p["density"]
+    elif "solids_volume_m2_per_m" in run.cost:
+        mass = run.cost["solids_volume_m2_per_m"]["initial"] * g["depth"] * p["density"]
+    else:
+        mass = particle_count(scene_from_table(table)) * p["density"] * math.pi * p["diameter"] ** 3 / 6.0
     return mass * GRAVITY / area
 
 

@@ -30,3 +30,16 @@ def test_a_run_without_a_schedule_is_refused(tmp_path):
     out = write_run(tmp_path / "run", synthetic_result())
     with pytest.raises(SceneError, match="operating.inlet_schedule"):
         analyse(out)
+
+
+def test_a_tfm_run_weighs_its_own_solids(tmp_path):
+    """A TFM run's bed weight is that of the solids it patched (run.json's solids volume), not the
+    scene's DEM particle count: 1e-4 m2 per metre of depth over the 15 mm deep, 152 mm wide slot."""
+    overrides = [o for o in spouting_overrides([0.1, 0.2, 0.3], hold=0.02, ramp=0.005)
+                 if o.startswith("operating.")]
+    out = write_run(tmp_path / "run", synthetic_result(overrides=overrides))
+    (out / "run.json").write_text(json.dumps({"solids_volume_m2_per_m": {"initial": 1e-4}}))
+    analyse(out)
+    summary = json.loads((out / "spouting.json").read_text())
+    assert summary["bed_weight_per_column_area_Pa"] == pytest.approx(1e-4 * 0.015 * 2380.0 * 9.81 / (0.152 * 0.015),
+                                                                     rel=1e-12)
