@@ -35,9 +35,9 @@ COORDINATES = ("planar", "axisymmetric")
 
 
 class WeightedMeasure:
-    """A UFL measure whose integrands are multiplied by a weight: ``expr * m`` is ``(expr w) * measure``;
-    ``m(subdomain)`` and ``m('+')``-free interior-facet measures work as UFL's do (the weight, a
-    continuous function, needs no restriction on interior facets)."""
+    """A UFL measure whose integrands are multiplied by a weight: ``expr * m`` is ``(expr w) * measure``,
+    and ``m(subdomain)`` is the weighted measure of the subdomain. On interior facets the weight, a
+    continuous function of x, needs no restriction."""
 
     def __init__(self, measure, weight):
         self.measure, self.weight = measure, weight

@@ -35,7 +35,11 @@ def phase_momentum_residual(u, v, p, alpha, rho, stress, beta, u_other, gravity,
     discrete velocity converges (div u < 0), which the divergence form's alpha rho u div u term does
     for a phase whose own continuity is not imposed on the velocity space (the solids).
     ``grad``: the gradient of the test function the stress is contracted with (tfm.form_geometry;
-    the advection's gradient is the (r, z) plane's in either coordinates)."""
+    the advection's gradient is the (r, z) plane's in either coordinates). The divergence form
+    (``advective=False``) is planar only."""
+    if not advective and grad is not ufl.grad:
+        raise ValueError("phase_momentum_residual: the divergence form of the convection is planar only; "
+                         "use advective=True with another coordinate system's gradient")
     if advective:
         residual = (alpha * rho * ufl.inner(ufl.grad(u) * u, v) * dx
                     + ufl.inner(stress, grad(v)) * dx
