@@ -51,11 +51,6 @@ class WeightedMeasure:
 
 class Planar:
     """The planar (x, z) operators: UFL's own, measures per metre of depth."""
-    name = "planar"
-    tensor_dim = 2
-
-    def __init__(self, mesh=None):
-        self.mesh = mesh
 
     def grad(self, u):
         """grad u (2x2)."""
@@ -76,11 +71,8 @@ class Planar:
 
 class Axisymmetric(Planar):
     """The cylindrical (r, z) operators of the module docstring on a mesh with x[0] = r >= 0."""
-    name = "axisymmetric"
-    tensor_dim = 3
 
     def __init__(self, mesh):
-        super().__init__(mesh)
         self.r = ufl.SpatialCoordinate(mesh)[0]
 
     def grad(self, u):
@@ -107,8 +99,8 @@ def form_geometry(coordinates, mesh):
     """Planar(mesh) or Axisymmetric(mesh) for tfm.params.TFMParams.coordinates."""
     if coordinates not in COORDINATES:
         raise ValueError(f"coordinates must be one of {', '.join(COORDINATES)}, got {coordinates!r}")
-    return Axisymmetric(mesh) if coordinates == "axisymmetric" else Planar(mesh)
+    return Axisymmetric(mesh) if coordinates == "axisymmetric" else Planar()
 
 
 PLANAR = Planar()
-"""The planar operators without a mesh (what the forms use by default)."""
+"""The planar operators (what the forms use by default)."""
