@@ -39,6 +39,12 @@ class BlockConvergence:
         return {k: np.sqrt(self.comm.allreduce(float(np.dot(f[i], f[i])), op=MPI.SUM))
                 for k, i in self.blocks.items()}
 
+    def scaled_size(self, residual):
+        """max over blocks of ||F_i|| / (||s_i||): the residual in units of one term of each block's
+        equation per row, largest block (to compare two Newton starts)."""
+        current, scales = self.norms(residual), self.scales()
+        return max(current[k] / (scales[k] * self._sqrt_rows[k]) for k in current)
+
     def __call__(self, snes, it, norms):
         if not np.isfinite(norms[2]):
             return PETSc.SNES.ConvergedReason.DIVERGED_FNORM_NAN

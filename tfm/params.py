@@ -32,6 +32,9 @@ tfm.limited_slopes (second order where smooth)."""
 PSPG_TAU = ("transient", "steady")
 """PSPG parameter of tfm.pressure_stabilisation: with alpha rho/dt (changes with dt) or with the
 cell's advective rate 2 alpha rho |u_g|/h in its place (free of dt)."""
+INITIAL_GUESSES = ("extrapolated", "last-step")
+"""Newton's first iterate of a step (TimeStepping.initial_guess): the last state carried on at the
+rate of the last step, w^n + dt (w^n - w^(n-1))/dt_(n-1), or the last state w^n itself."""
 ADVECTION = ("upwind-viscosity", "supg", "supg-dilute-viscosity")
 """Stabilisation of a phase's momentum advection (tfm.coupled_forms): an isotropic artificial viscosity
 alpha rho UPWIND_VISCOSITY |u| h (inconsistent: it stays when the mesh is refined only as h), or
@@ -308,11 +311,13 @@ class Inlet:
 class TimeStepping:
     """dt (s) and end time t_end (s); a failed step is cut down to at least dt_min (s). cfl_max: the
     largest gas Courant number max |u_g| dt / h a step may start with (tfm.solver.TFMSolver.step), or
-    None (no bound)."""
+    None (no bound). initial_guess: Newton's first iterate, one of INITIAL_GUESSES (it changes the
+    work of a step, not its converged state)."""
     dt: float = 1e-4
     t_end: float = 2.0
     dt_min: float = 1e-7
     cfl_max: Optional[float] = None
+    initial_guess: str = "extrapolated"
 
     def __post_init__(self):
         _positive(self, "dt", "t_end", "dt_min")
@@ -320,6 +325,7 @@ class TimeStepping:
             _positive(self, "cfl_max")
         if self.dt_min > self.dt:
             _fail(self, "dt_min", f"must not exceed dt ({self.dt})", self.dt_min)
+        _choice(self, "initial_guess", INITIAL_GUESSES)
 
 
 COORDINATES = ("planar", "axisymmetric")

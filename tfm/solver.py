@@ -11,7 +11,8 @@ backtracking line search), with the algebraic granular temperature of the new st
 (IMPLICIT_THETA); Theta is then stored (DG0) for output and the Johnson-Jackson wall. With the
 transported granular temperature (GranularTemperaturePDE) the step uses the Theta of the previous
 step, and each accepted step is followed by one linear DG0 step of the granular energy balance
-(tfm.granular_energy_step) from the new state. Each Newton
+(tfm.granular_energy_step) from the new state. Newton starts from the last state carried on at the
+last step's rate of change (TimeStepping.initial_guess 'extrapolated'), or from the last state. Each Newton
 correction solves the assembled Jacobian (coupling.fem.fast_assembly in serial runs, with only the
 SOLIDS_FLUX_BLOCKS of the interior-facet terms in its pattern) by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
 true residual: an inexact Newton step) preconditioned by an LU factorisation (MUMPS, pivoting, its
@@ -410,6 +411,9 @@ class TFMSolver:
             ufl.sqrt(ufl.inner(ufl.split(self.w_n)[0], ufl.split(self.w_n)[0])) / ufl.CellDiameter(mesh),
             Q_alpha.element.interpolation_points())
         self.positivity = PositiveFraction(Q_alpha, self._alpha_dofs, self.dx)
+        self._rate = None
+        """(w^n - w^(n-1))/dt_(n-1) of the last accepted step, for the extrapolated Newton start
+        (``_first_iterate``); None after patch_bed, set_alpha or a checkpoint without it."""
         self.courant_rate = None
         """gas_courant_rate() of the last accepted state (set in _accept; None after patch_bed or
         load_state): what the next step's CFL limit and the run's record both read."""
@@ -695,6 +699,7 @@ class TFMSolver:
         self.w_n.x.array[dofs] = f.x.array
         self.w_n.x.scatter_forward()
         self.w.x.array[:] = self.w_n.x.array
+        self._rate = None
         self.theta.x.array[:] = INITIAL_THETA if self.transported_theta else 0.0
         if self.turbulence is not None:
             self.turbulence.reset()
@@ -706,12 +711,15 @@ class TFMSolver:
         f.interpolate(func)
         self.w_n.x.array[dofs] = f.x.array
         self.w.x.array[:] = self.w_n.x.array
+        self._rate = None
 
     def state_arrays(self):
         """The solver state as plain arrays (checkpoint): local dofs of w_n and Theta, t, dt, the
         count of accepted steps since the last cut (when dt grows back) and the line search's state
-        (the one in use, when the other last failed), so a restart steps as the run did."""
+        (the one in use, when the other last failed) and the last step's rate of change of w (the
+        extrapolated Newton start), so a restart steps as the run did."""
         return {"w": self.w_n.x.array.copy(), "theta": self.theta.x.array.copy(),
+                **({} if self._rate is None else {"w_rate": self._rate.copy()}),
                 "t": np.array(self.t), "dt": np.array(self.dt), "accepted_in_row": np.array(self._accepted_in_row),
                 "negatives_removed": np.array(self.positivity.removed),
                 "line_search": np.array(LINE_SEARCHES.index(self.line_search)),
@@ -727,6 +735,7 @@ class TFMSolver:
             raise ValueError(f"checkpoint has {w.shape[0]} dofs, this solver {self.w_n.x.array.shape[0]}")
         self.w_n.x.array[:] = w
         self.w.x.array[:] = w
+        self._rate = np.array(arrays["w_rate"]) if "w_rate" in arrays else None
         self.theta.x.array[:] = arrays["theta"]
         self.t, self.dt = float(arrays["t"]), float(arrays["dt"])
         self._accepted_in_row = int(arrays.get("accepted_in_row", 0))
@@ -750,16 +759,18 @@ class TFMSolver:
 
     def _newton(self, cut=False):
         """Solve F(w) = 0 from the old state; (converged, iterations, reason). The step starts with
-        the line search that converged the last step (LINE_SEARCHES); a solve that failed with old
-        factorisations is retried once from the old state, refactorising at every iterate; one that
+        the line search that converged the last step (LINE_SEARCHES) from ``_first_iterate``; a solve
+        that failed with old factorisations or from an extrapolated start is retried once from the old
+        state, refactorising at every iterate; one that
         still failed is retried once with the other line search before the caller cuts dt, and that
         search is kept when it converges. Full steps are tried only when they have not failed a try
         in the last SEARCH_BACKOFF accepted steps; backtracking (LINE_SEARCHES[0]) also at every
         ``cut`` dt of a step whatever its last try."""
         self._stale_used = False
         snes = self._snes_with(self.line_search)
-        result = self._newton_once(snes)
-        if not result[0] and self._stale_used:
+        start = self._first_iterate()
+        result = self._newton_once(snes, start)
+        if not result[0] and (self._stale_used or start is not None):
             result = self._refactoring(snes)
         other = next(name for name in LINE_SEARCHES if name != self.line_search)
         rested = self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF
@@ -786,9 +797,34 @@ class TFMSolver:
         finally:
             self._always_refactor = False
 
-    def _newton_once(self, snes):
+    def _first_iterate(self):
+        """Newton's start of the first try of a step (TimeStepping.initial_guess): with 'extrapolated'
+        the last state carried on at the last step's rate, w^n + dt (w^n - w^(n-1))/dt_(n-1) (alpha_s
+        clipped to [0, alpha_max]), when its block-scaled residual (tfm.block_convergence) is below
+        that of w^n; otherwise None (start from w^n), as always with 'last-step' or without a last
+        step. On zhao2008-slot (d_m/d_p = 4, 0.3 s) it cut Newton from 3.0 to 2.0 iterations per step;
+        the comparison keeps an oscillating march (the sheared strip's, tfm.sheared_strip) from
+        starting where the oscillation is doubled; a try that fails is repeated from w^n (``_newton``)."""
+        if self._rate is None or self.params.time.initial_guess != "extrapolated":
+            return None
+        guess = self.w_n.x.array + float(self.c.dt.value) * self._rate
+        alpha = self._alpha_dofs
+        guess[alpha] = np.clip(guess[alpha], 0.0, self.params.particles.alpha_max)
+        sizes = [self._residual_size(start) for start in (self.w_n.x.array, guess)]
+        return guess if sizes[1] < sizes[0] else None
+
+    def _residual_size(self, start):
+        """BlockConvergence.scaled_size of the residual at ``start`` (dofs of w, boundary values set)."""
+        self.w.x.array[:] = start
+        set_bc(self.w.vector, self.bcs)
+        self.w.x.scatter_forward()
+        self._problem.F(None, self.w.vector, self._b)
+        return self.convergence.scaled_size(self._b)
+
+    def _newton_once(self, snes, start=None):
+        """One Newton solve from ``start`` (an array of w's dofs) or from w^n; (converged, iterations, reason)."""
         self._active = snes
-        self.w.x.array[:] = self.w_n.x.array
+        self.w.x.array[:] = self.w_n.x.array if start is None else start
         set_bc(self.w.vector, self.bcs)
         self.w.x.scatter_forward()
         try:
@@ -883,6 +919,7 @@ class TFMSolver:
     def _accept(self, dt, iterations, cuts):
         self.positivity.apply(self.w.x.array)   # the Newton tolerance's negatives, conservatively
         self.w.x.scatter_forward()
+        self._rate = (self.w.x.array - self.w_n.x.array) / dt
         self.t += dt
         if self.transported_theta:  # Theta^(n+1) from the new state, then the new state becomes old
             self.granular_energy.step()

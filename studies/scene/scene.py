@@ -159,6 +159,12 @@ class Numerics:
                             "(alpha rho/dt in it; the discrete problem changes with dt) or 'steady' "
                             "(2 alpha rho |u_g|/h instead, free of dt; tfm/pressure_stabilisation.py, docs/tfm.md)",
                             rule=r.one_of("transient", "steady"))
+    tfm_initial_guess: str = key("extrapolated", doc="TFM: Newton's first iterate of each step: "
+                                 "'extrapolated' (the last state carried on at the last step's rate of change, "
+                                 "solids fraction clipped to [0, packing limit]; 2.0 instead of 3.0 Newton "
+                                 "iterations per step on zhao2008-slot) or 'last-step' (the last state). Changes "
+                                 "the work of a step, not its converged state (to the Newton tolerance)",
+                                 rule=r.one_of("extrapolated", "last-step"))
     tfm_cfl: float = key(20.0, doc="TFM: largest gas CFL number max |u_g| dt / h a step may start with (h "
                          "the cell diameter, u_g of the last step): dt is cut below numerics.tfm_dt where the jet "
                          "needs it, and the run stops (exit 1, one line) if that would be below the failed-step "

@@ -69,7 +69,7 @@ _KEYS = {
     ("Inlet", "velocity"): "operating.inlet_velocity", ("Inlet", "ramp_time"): "operating.ramp_time",
     ("Inlet", "schedule"): "operating.inlet_schedule",
     ("TimeStepping", "dt"): "numerics.tfm_dt", ("TimeStepping", "t_end"): "numerics.end_time",
-    ("TimeStepping", "dt_min"): "numerics.tfm_dt", ("TimeStepping", "cfl_max"): "numerics.tfm_cfl",
+    ("TimeStepping", "dt_min"): "numerics.tfm_dt", ("TimeStepping", "cfl_max"): "numerics.tfm_cfl", ("TimeStepping", "initial_guess"): "numerics.tfm_initial_guess",
     ("TFMParams", "initial_alpha_s"): "numerics.tfm_initial_fraction",
     ("TFMParams", "bed_height"): "particles.bed_height", ("TFMParams", "element"): "numerics.tfm_element",
     ("TFMParams", "gas_advection"): "numerics.tfm_gas_advection",
@@ -235,7 +235,7 @@ def tfm_params(scene) -> tp.TFMParams:
                                      schedule=tuple(tuple(p) for p in op.inlet_schedule)))
     dt = tfm_dt(scene)
     time = _built(lambda: tp.TimeStepping(dt=dt, t_end=n.end_time, dt_min=DT_MIN_FRACTION * dt,
-                                          cfl_max=n.tfm_cfl))
+                                          cfl_max=n.tfm_cfl, initial_guess=n.tfm_initial_guess))
     return _built(lambda: tp.TFMParams(particles=particles, gas=gas, closures=c, solids_wall=wall, inlet=inlet,
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        gas_advection=n.tfm_gas_advection,

@@ -37,6 +37,7 @@ CASES = [
     ("zhao2008-slot", ['particles.density="heavy"'], "particles.density", "must be a number"),
     ("zhao2008-slot", ["particles.count=1.5"], "particles.count", "must be an integer"),
     ("zhao2008-slot", ["numerics.mesh_ratio=0.5"], "numerics.mesh_ratio", "must be >= 1 for model 'dem'"),
+    ("zhao2008-slot", ["numerics.tfm_initial_guess=quadratic"], "numerics.tfm_initial_guess", "must be one of"),
     ("zhao2008-slot", ["geometry.kind=axisymmetric"], "geometry.kind", "family 'slot' takes"),
     ("conical", ["numerics.mirror_mesh=true"], "numerics.mirror_mesh", "pseudo-2D slot only"),
     ("zhao2008-slot", ["numerics.mirror_mesh=yes"], "numerics.mirror_mesh", "must be"),

@@ -24,6 +24,7 @@ def test_defaults_are_seed_001_table_2():
      "FrictionalViscositySchaeffer.angle_of_internal_friction"),
     (lambda: P.WallJohnsonJackson(specularity=1.5), "WallJohnsonJackson.specularity"),
     (lambda: P.TimeStepping(dt=1e-4, dt_min=1e-3), "TimeStepping.dt_min"),
+    (lambda: P.TimeStepping(initial_guess="quadratic"), "TimeStepping.initial_guess"),
     (lambda: P.TFMParams(initial_alpha_s=0.7), "TFMParams.initial_alpha_s"),
     (lambda: P.TFMParams(particles=P.Particles(alpha_max=0.45), initial_alpha_s=0.4), "friction_packing_limit"),
     (lambda: P.GranularTemperaturePDE(conductivity="lun"), "GranularTemperaturePDE.conductivity"),
