@@ -802,7 +802,8 @@ class TFMSolver:
         the last state carried on at the last step's rate, w^n + dt (w^n - w^(n-1))/dt_(n-1) (alpha_s
         clipped to [0, alpha_max]), when its block-scaled residual (tfm.block_convergence) is below
         that of w^n; otherwise None (start from w^n), as always with 'last-step' or without a last
-        step. On zhao2008-slot (d_m/d_p = 4, 0.3 s) it cut Newton from 3.0 to 2.0 iterations per step;
+        step. On zhao2008-slot (d_m/d_p = 4) 2.03 against 3.00 Newton iterations per step over 60 steps
+        from t = 0.3 s, 2.07 against 2.37 over the scene's 2 s;
         the comparison keeps an oscillating march (the sheared strip's, tfm.sheared_strip) from
         starting where the oscillation is doubled; a try that fails is repeated from w^n (``_newton``)."""
         if self._rate is None or self.params.time.initial_guess != "extrapolated":

@@ -161,8 +161,9 @@ class Numerics:
                             rule=r.one_of("transient", "steady"))
     tfm_initial_guess: str = key("extrapolated", doc="TFM: Newton's first iterate of each step: "
                                  "'extrapolated' (the last state carried on at the last step's rate of change, "
-                                 "solids fraction clipped to [0, packing limit]; 2.0 instead of 3.0 Newton "
-                                 "iterations per step on zhao2008-slot) or 'last-step' (the last state). Changes "
+                                 "solids fraction clipped to [0, packing limit], taken when its residual is the "
+                                 "smaller; 2.07 against 2.37 Newton iterations per step over zhao2008-slot's 2 s) "
+                                 "or 'last-step' (the last state). Changes "
                                  "the work of a step, not its converged state (to the Newton tolerance)",
                                  rule=r.one_of("extrapolated", "last-step"))
     tfm_cfl: float = key(20.0, doc="TFM: largest gas CFL number max |u_g| dt / h a step may start with (h "
