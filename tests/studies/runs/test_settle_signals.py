@@ -16,7 +16,8 @@ import pytest
 from studies.cli import main
 from studies.runs import dem_bed, settle_checkpoints
 
-SMALL = ["--set", "particles.count=400"]        # settles in about 11,000 steps (a few seconds)
+SMALL = ["--set", "particles.count=1000"]   # settles in 27,000 steps (5 s on one core): the SIGTERM sent 0.5 s in
+# lands mid-run (400 beads settled within 0.6 s on a fast core, and the signal came after the run)
 NO_PERIODIC = ["--set", "outputs.checkpoint_interval=100"]   # only the signal's checkpoint
 STATE = ("x", "v", "w", "time", "step")
 
@@ -49,7 +50,7 @@ def test_sigterm_checkpoints_and_resume_gives_the_same_bed(tmp_path, reference, 
         proc = subprocess.Popen([sys.executable, "-m", "studies.cli", "settle", "zhao2008-slot", *SMALL, *NO_PERIODIC,
                                  "--out", str(out)], stdout=subprocess.DEVNULL, stderr=err, env=env)
         try:
-            _wait_for(err_path, "inserted 400 particles", proc)     # logged just before the first step
+            _wait_for(err_path, "inserted 1000 particles", proc)     # logged just before the first step
             time.sleep(0.5)
             proc.send_signal(signal.SIGTERM)
             assert proc.wait(timeout=60) == 143
@@ -138,7 +139,9 @@ def test_periodic_checkpoints_by_simulated_time(tmp_path, monkeypatch):
     dt = dem_bed.settling_step(dem_bed_scene())
     simulated = json.loads((out / "settle.json").read_text())["simulated_s"]
     marks = np.arange(1, int(simulated / 0.1) + 1) * 0.1
-    assert len(times) == len(marks)
+    polls = np.ceil(marks / (100 * dt) - 1e-9) * 100 * dt      # the first poll at or after each mark
+    marks = marks[polls < simulated - 0.5 * dt]    # a mark whose poll is the last step or later has none
+    assert len(times) == len(marks) >= 5
     assert np.all(np.asarray(times) >= marks) and np.all(np.asarray(times) < marks + 100 * dt + 1e-12)
 
 
