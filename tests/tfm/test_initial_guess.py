@@ -4,8 +4,9 @@ The extrapolated start w^n + dt (w^n - w^(n-1))/dt_(n-1) changes the work of a s
 answer: checked on a column of gas blown through a settling bed (the flow changes every step) that
 - both starts converge to the same states (to the Newton tolerance),
 - the extrapolated one takes fewer Newton iterations,
-- a run restarted from a checkpoint takes its next step exactly as the run that went on (the last
-  step's rate of change is in the checkpoint),
+- a run restarted from a checkpoint starts its next step from the same iterate as the run that went
+  on, bit for bit, and lands on the same state to the Newton tolerance (the last step's rate of
+  change is in the checkpoint),
 - a start whose residual is larger than that of w^n is not taken.
 """
 import numpy as np
@@ -78,7 +79,7 @@ def test_a_restart_starts_its_next_step_as_the_run_went_on(column, tmp_path):
     scale = np.abs(solver.w_n.x.array).max()
     assert np.abs(again.w_n.x.array - solver.w_n.x.array).max() <= 1e-9 * scale
     with np.load(tmp_path / "state.npz") as data:
-        arrays = {k: data[k] for k in data.files if k != "run.w_rate" and k != "w_rate"}
+        arrays = {k: data[k] for k in data.files if k != "w_rate"}
     fresh = TFMSolver(column.mesh, column.facet_tags, column_params("extrapolated"))
     fresh.load_state(arrays)
     assert fresh._first_iterate() is None
