@@ -23,12 +23,18 @@ with non-negative coefficients, so the transport matrix keeps the M-matrix signs
 upwind (alpha_s >= 0 for any dt) and is conservative; it is second order where the field is smooth,
 first order where the limiter acts. (An additive correction alpha^(n+1) + s . (x_f - x_K) drained
 nearly empty cells below zero: alpha_s = -1.0e-10 at t = 0.064 s of zhao2008-slot.)
+
+Under MPI (dolfinx's shared-facet ghosting: every face neighbour of an owned cell is local) each rank
+computes the slopes of its owned cells, and the ghosts take their owners' slopes. A vertex on the
+partition is shared by cells of several ranks, so M_v and m_v are reduced over the ranks (a maximum
+of the vertex's local extrema by a reverse scatter of the P1 vertex vector, then copied back to the
+ghosts): the bounds, and so the slopes, are those of the serial run.
 """
 from __future__ import annotations
 
 import numpy as np
 from dolfinx import fem
-from dolfinx.mesh import compute_midpoints
+from petsc4py import PETSc
 
 
 EMPTY_CELL = 1e-6
@@ -38,7 +44,8 @@ EMPTY_CELL = 1e-6
 class LimitedSlopes:
     """Precomputed neighbours of the local cells; ``update(values)`` writes the relative limited slopes
     q = s / alpha of the DG0 values (dof order of the scalar space ``Q``) into ``self.slope`` (a DG0
-    vector Function); ``self.centre`` holds the cell centroids. Serial meshes only."""
+    vector Function); ``self.centre`` holds the cell centroids. Vertices are the dofs of a P1 space
+    (owned and ghost), which carry the cross-rank reduction of the vertex bounds."""
 
     def __init__(self, Q):
         mesh = Q.mesh
@@ -63,12 +70,12 @@ class LimitedSlopes:
                 if other.size:
                     self.neighbours[k, i] = other[0]
         self.has = self.neighbours >= 0
-        mesh.topology.create_connectivity(tdim, 0)
-        c2v = mesh.topology.connectivity(tdim, 0)
-        self.vertices = np.array([c2v.links(k) for k in range(n_cells)], dtype=np.int64)
-        corners = compute_midpoints(mesh, 0, self.vertices.ravel().astype(np.int32))[:, :2]
+        V1 = fem.FunctionSpace(mesh, ("CG", 1))
+        self.vertices = np.array([V1.dofmap.cell_dofs(k) for k in range(n_cells)], dtype=np.int64)
+        corners = V1.tabulate_dof_coordinates()[self.vertices.ravel(), :2]
         self.vertex_offsets = corners.reshape(n_cells, -1, 2) - self.centres[:, None, :]
-        self.n_vertices = int(self.vertices.max()) + 1
+        self.n_vertices = V1.dofmap.index_map.size_local + V1.dofmap.index_map.num_ghosts
+        self._extremum = fem.Function(V1) if mesh.comm.size > 1 else None
         nb = np.where(self.has, self.neighbours, 0)
         d = np.where(self.has[..., None], self.centres[nb] - self.centres[:, None, :], 0.0)
         self._d = d
@@ -106,4 +113,17 @@ class LimitedSlopes:
         lo, hi = np.full(self.n_vertices, np.inf), np.full(self.n_vertices, -np.inf)
         np.minimum.at(lo, flat, values)
         np.maximum.at(hi, flat, values)
+        if self._extremum is not None:
+            lo, hi = -self._across_ranks(-lo), self._across_ranks(hi)
         return np.maximum(lo[self.vertices], 0.0), hi[self.vertices]
+
+    def _across_ranks(self, local):
+        """The largest of each vertex's values over the ranks that hold it (owned and ghost entries
+        of ``local``, P1 dof order): reverse scatter with MAX, then forward to the ghosts."""
+        vec = self._extremum.vector
+        with vec.localForm() as form:
+            form.array[:] = local
+        vec.ghostUpdate(addv=PETSc.InsertMode.MAX_VALUES, mode=PETSc.ScatterMode.REVERSE)
+        vec.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
+        with vec.localForm() as form:
+            return form.array.copy()

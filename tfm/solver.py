@@ -351,9 +351,6 @@ class TFMSolver:
         theta = self.theta if self.transported_theta or not IMPLICIT_THETA else self._algebraic_theta(implicit=True)
         self.slopes = None
         if params.solids_transport == "muscl":
-            if mesh.comm.size > 1:
-                raise ValueError("TFM: solids_transport 'muscl' runs in serial only (its slopes need every "
-                                 "neighbour cell); use 'upwind' under MPI")
             self.slopes = LimitedSlopes(self.W.sub(3).collapse()[0])
         self.reconstruction = (self.slopes.slope, self.slopes.centre) if self.slopes is not None else None
         self.turbulence = self._gas_turbulence() if params.gas_turbulence is not None else None

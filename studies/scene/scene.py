@@ -150,8 +150,8 @@ class Numerics:
                                     "alpha_s >= 0.12, blended into the upwind viscosity below: docs/tfm.md)", rule=r.one_of("upwind-viscosity", "supg", "supg-dilute-viscosity"))
     tfm_solids_transport: str = key("muscl", doc="TFM solids-fraction transport: 'muscl' (the default since "
                                     "2026-12-18: limited linear reconstruction, vertex-based Barth-Jespersen limiter, "
-                                    "lagged slopes; bounded, second order where smooth; serial runs only) or 'upwind' "
-                                    "(first order, DG0; needed under MPI)", rule=r.one_of("upwind", "muscl"))
+                                    "lagged slopes; bounded, second order where smooth; serial or MPI) or 'upwind' "
+                                    "(first order, DG0)", rule=r.one_of("upwind", "muscl"))
     tfm_dt: Optional[float] = key(None, unit="s", doc="TFM time step (its upper bound: failed steps are cut); "
                                   "default numerics.dt_gas. The coupled TFM step is implicit, so it may exceed "
                                   "the CFD-DEM gas step", rule=r.positive())

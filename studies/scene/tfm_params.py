@@ -214,18 +214,9 @@ def front_back_gas(scene):
     return law
 
 
-def _check_transport_ranks(scene):
-    """The limited reconstruction (numerics.tfm_solids_transport = 'muscl') runs in serial only."""
-    from mpi4py import MPI
-    if MPI.COMM_WORLD.size > 1 and scene.numerics.tfm_solids_transport == "muscl":
-        raise SceneError("numerics.tfm_solids_transport", f"'muscl' runs in serial only (its limiter needs every "
-                         f"cell around a vertex); set it to 'upwind' to run on {MPI.COMM_WORLD.size} MPI ranks")
-
-
 def tfm_params(scene) -> tp.TFMParams:
     """The scene as tp.TFMParams (module docstring); NotAvailable or SceneError before any meshing."""
     check_geometry(scene)
-    _check_transport_ranks(scene)
     c = closures(scene)
     wall = solids_wall(scene)
     p, g, op, n = scene.particles, scene.gas, scene.operating, scene.numerics

@@ -2,7 +2,8 @@
 
 The run is the tiny zhao2008-slot TFM of test_run_tfm.py (d_m/d_p = 25, dt 5e-4 s, 3 ms) with the
 jet at full speed on a bed patched at 0.59, once in this process's interpreter serially and once
-under two MPI ranks (dolfinx distributes the mesh, PETSc/MUMPS solves in parallel). Reference: the
+under two MPI ranks (dolfinx distributes the mesh, PETSc/MUMPS solves in parallel), both with the
+scene's limited second-order solids transport (its vertex bounds reduced across the ranks). Reference: the
 serial run; every averaged field and time series must agree to 1e-8 of its largest magnitude (the
 Newton tolerance is 1e-9 relative), the summary must be printed once, and one result.nc written.
 """
@@ -22,8 +23,7 @@ ARGS = ["run", "zhao2008-slot", "--model", "tfm",
         "--set", "effects.granular-temperature-pde=off", "--set", "effects.granular-temperature-algebraic=on",
         "--set", "numerics.mesh_ratio=25", "--set", "numerics.inlet_cells=2", "--set", "numerics.dt_gas=5e-4",
         "--set", "numerics.average_start=0", "--set", "numerics.end_time=0.003",
-        "--set", "numerics.tfm_initial_fraction=0.59", "--set", "outputs.snapshot_interval=0.003",
-        "--set", "numerics.tfm_solids_transport=upwind"]   # the limited slopes run in serial only
+        "--set", "numerics.tfm_initial_fraction=0.59", "--set", "outputs.snapshot_interval=0.003"]
 
 
 def _spoutbed(out, ranks):
