@@ -74,6 +74,7 @@ from dolfinx.fem.petsc import apply_lifting, assemble_matrix, assemble_vector, c
 from mpi4py import MPI
 from petsc4py import PETSc
 
+from coupling.fem.facet_block_pattern import check_dropped, facet_block_matrix
 from coupling.fem.fast_assembly import FastMatrix, supported as fast_assembly_supported
 from coupling.fem.petsc_options import configure
 from meshes import tags
@@ -265,19 +266,26 @@ class _NewtonProblem:
     In serial runs A is assembled by coupling.fem.fast_assembly.FastMatrix (``fast``) with only the
     ``facet_blocks`` of the interior-facet integrals in its pattern (same values as dolfinx's, about
     half the nonzeros, so a cheaper assembly, LU and triangular solves); ``fast`` is None in MPI
-    runs, which keep dolfinx's assembler and pattern. F is dolfinx's in both."""
+    runs, which assemble with dolfinx into matrices of the same reduced pattern
+    (coupling.fem.facet_block_pattern, its dropped entries checked at the first Jacobian). F is
+    dolfinx's in both."""
 
     def __init__(self, residual, w, bcs, refresh=lambda: True, facet_blocks=None):
         self.w, self.bcs = w, bcs
         self.refresh = refresh
+        self.facet_blocks = facet_blocks
         self.L = fem.form(residual)
         self.a = fem.form(ufl.derivative(residual, w, ufl.TrialFunction(w.function_space)))
         self.fast = FastMatrix(self.a, bcs, facet_blocks) if fast_assembly_supported(self.a) else None
+        self._checked = self.fast is not None or facet_blocks is None
 
     def matrices(self):
-        """(A, P) for SNES: the FastMatrix and a matrix of its pattern, or dolfinx's matrices."""
+        """(A, P) for SNES: the FastMatrix and a matrix of its pattern, or dolfinx-assembled matrices
+        of the facet-block pattern (dolfinx's own pattern without ``facet_blocks``)."""
         if self.fast is not None:
             return self.fast.A, self.fast.A.duplicate(copy=True)
+        if self.facet_blocks is not None:
+            return tuple(facet_block_matrix(self.a, self.facet_blocks) for _ in range(2))
         return create_matrix(self.a), create_matrix(self.a)
 
     def F(self, snes, x, b):
@@ -298,6 +306,9 @@ class _NewtonProblem:
             A.zeroEntries()
             assemble_matrix(A, self.a, bcs=self.bcs)
             A.assemble()
+            if not self._checked:   # once, at a real iterate: the dropped facet entries are zero
+                check_dropped(A, self.a, self.bcs)
+                self._checked = True
         if P.handle != A.handle and self.refresh():
             if P.assembled:
                 A.copy(P, structure=PETSc.Mat.Structure.SAME_NONZERO_PATTERN)
