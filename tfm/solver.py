@@ -263,10 +263,10 @@ class _NewtonProblem:
     J assembles the Jacobian A at every Newton iterate; the preconditioner matrix P is a copy of A
     taken only when ``refresh()`` says so (P unchanged: PETSc keeps its factorisation).
 
-    In serial runs A is assembled by coupling.fem.fast_assembly.FastMatrix (``fast``) with only the
+    A is assembled by coupling.fem.fast_assembly.FastMatrix (``fast``, serial or MPI) with only the
     ``facet_blocks`` of the interior-facet integrals in its pattern (same values as dolfinx's, about
-    half the nonzeros, so a cheaper assembly, LU and triangular solves); ``fast`` is None in MPI
-    runs, which assemble with dolfinx into matrices of the same reduced pattern
+    half the nonzeros, so a cheaper assembly, LU and triangular solves); where the form does not
+    qualify (``fast`` None) dolfinx assembles into matrices of the same reduced pattern
     (coupling.fem.facet_block_pattern, its dropped entries checked at the first Jacobian). F is
     dolfinx's in both."""
 
@@ -276,7 +276,8 @@ class _NewtonProblem:
         self.facet_blocks = facet_blocks
         self.L = fem.form(residual)
         self.a = fem.form(ufl.derivative(residual, w, ufl.TrialFunction(w.function_space)))
-        self.fast = FastMatrix(self.a, bcs, facet_blocks) if fast_assembly_supported(self.a) else None
+        self.fast = (FastMatrix(self.a, bcs, facet_blocks) if fast_assembly_supported(self.a, distributed=True)
+                     else None)
         self._checked = self.fast is not None or facet_blocks is None
 
     def matrices(self):

@@ -39,9 +39,15 @@ Right-hand sides (``FastVector``) the same way, with the Dirichlet lifting b -= 
 from the element matrices that the matrix assembly has just computed (dolfinx's apply_lifting
 recomputes them for every cell touching a Dirichlet dof).
 
-Serial (one MPI rank), affine triangles, elements without dof transformations; cell, exterior-
-and (matrices only) interior-facet integrals. ``supported(form)`` says whether a form qualifies,
-and the callers fall back to dolfinx otherwise.
+Affine triangles, elements without dof transformations; cell, exterior- and (matrices only)
+interior-facet integrals. ``supported(form)`` says whether a form qualifies, and the callers fall
+back to dolfinx otherwise. Serial, or, for matrices in dof order (``supported(form,
+distributed=True)``), under MPI: each rank then tabulates the entities dolfinx integrates there
+(its owned cells and facets) into a local CSR matrix over its owned and ghost dofs, and adds it to a
+distributed PETSc matrix (MatSetValuesLocal row by row, PETSc sending the ghost rows to their owners)
+whose pattern is dolfinx's, or coupling.fem.facet_block_pattern's with ``facet_blocks``; the
+Dirichlet diagonal is set by the owner of the dof only, and the first assembly is checked against
+dolfinx by a product with a random vector.
 """
 from __future__ import annotations
 
@@ -52,9 +58,11 @@ import numba
 import numpy as np
 from dolfinx import cpp
 from dolfinx.fem import set_bc
-from dolfinx.fem.petsc import assemble_matrix
+from dolfinx.fem.petsc import assemble_matrix, create_matrix
 from numba import njit, prange
 from petsc4py import PETSc
+
+from coupling.fem.facet_block_pattern import facet_block_matrix
 
 _ffi = cffi.FFI()
 # void tabulate_tensor(double* A, const double* w, const double* c, const double* coordinate_dofs,
@@ -70,20 +78,27 @@ CHECK_RTOL = 1e-11
 """First-assembly check: |fast - dolfinx| <= CHECK_RTOL max|dolfinx| entry by entry (summation order)."""
 
 
-def _supported(form, rank, kinds) -> bool:
-    if form.mesh.comm.size != 1 or form.rank != rank:
+def _supported(form, rank, kinds, distributed=False) -> bool:
+    if (form.mesh.comm.size != 1 and not distributed) or form.rank != rank:
         return False
     if not set(form.integral_types) <= kinds:
         return False
     if any(V.element.needs_dof_transformations for V in form.function_spaces):
         return False
     # affine triangles: three geometry nodes per cell
-    return form.mesh.geometry.dofmap.array.size == 3 * form.mesh.topology.index_map(2).size_local
+    return form.mesh.geometry.dofmap.array.size == 3 * _local_cells(form.mesh)
 
 
-def supported(form) -> bool:
-    """Whether the bilinear form ``form`` (compiled dolfinx Form) can be assembled by FastMatrix."""
-    return _supported(form, 2, {_CELL, _EXTERIOR_FACET, _INTERIOR_FACET})
+def _local_cells(mesh):
+    """Number of the rank's cells, owned and ghost (all cells in serial)."""
+    cells = mesh.topology.index_map(mesh.topology.dim)
+    return cells.size_local + cells.num_ghosts
+
+
+def supported(form, distributed=False) -> bool:
+    """Whether the bilinear form ``form`` (compiled dolfinx Form) can be assembled by FastMatrix;
+    ``distributed``: also under MPI (FastMatrix without ``order`` and ``block``)."""
+    return _supported(form, 2, {_CELL, _EXTERIOR_FACET, _INTERIOR_FACET}, distributed)
 
 
 def supported_linear(form) -> bool:
@@ -111,9 +126,9 @@ class _Entities:
 
     def __init__(self, form, kind, iid, kernel, cell_coords):
         self.kind, self.iid, self.kernel = kind, iid, kernel
-        n_cells = cell_coords.shape[0]
-        if kind == _CELL:
-            cells = np.arange(n_cells) if iid == -1 else np.asarray(form.domains(kind, iid))
+        if kind == _CELL:   # the owned cells (all in serial) for the integral over the whole mesh
+            owned = form.mesh.topology.index_map(form.mesh.topology.dim).size_local
+            cells = np.arange(owned) if iid == -1 else np.asarray(form.domains(kind, iid))
             pairs = np.stack([cells, np.zeros_like(cells)], axis=1).reshape(-1, 1, 2)
             k = 1
         else:
@@ -152,8 +167,9 @@ def _integrals(form):
 
 
 def _unrolled_dofs(V):
-    """(n_cells, dofs per cell x block size) global dofs of V in element order (block-unrolled)."""
-    n_cells = V.mesh.topology.index_map(2).size_local
+    """(n_cells, dofs per cell x block size) local dofs of V in element order (block-unrolled), for
+    the rank's owned and ghost cells."""
+    n_cells = _local_cells(V.mesh)
     bs = V.dofmap.index_map_bs
     dm = V.dofmap.list().array.reshape(n_cells, -1).astype(np.int64)
     return (dm[:, :, None] * bs + np.arange(bs)[None, None, :]).reshape(n_cells, -1)
@@ -164,7 +180,7 @@ def _subspace_of_dofs(V):
     n_sub = V.element.num_sub_elements
     if n_sub == 0 or V.dofmap.index_map_bs != 1:
         raise ValueError("fast_assembly: facet_blocks needs a mixed function space")
-    n_cells = V.mesh.topology.index_map(2).size_local
+    n_cells = _local_cells(V.mesh)
     dm = V.dofmap.list().array.reshape(n_cells, -1)
     sub = np.full(dm.shape[1], -1)
     for i in range(n_sub):
@@ -412,9 +428,10 @@ class FastMatrix:
     ``csr_values()`` and ``dof_ordered()`` give the same matrix in CSR form)."""
 
     def __init__(self, form, bcs, facet_blocks=None, order=None, block=1):
-        if not supported(form):
-            raise ValueError("fast_assembly: form not supported (parallel, dof transformations or "
-                             "non-affine cells); use dolfinx's assembler")
+        self.distributed = form.mesh.comm.size > 1
+        if not supported(form, distributed=order is None and block == 1):
+            raise ValueError("fast_assembly: form not supported (parallel with order or block, dof "
+                             "transformations or non-affine cells); use dolfinx's assembler")
         self.form, self.bcs = form, bcs
         self.facet_blocks = None if facet_blocks is None else [tuple(b) for b in facet_blocks]
         V0, V1 = form.function_spaces
@@ -425,8 +442,8 @@ class FastMatrix:
             size = rows.shape[1] * cols.shape[1]
             take, blocks = _kept_entries(ents, (V0, V1), (rows.shape[1], cols.shape[1]), self.facet_blocks)
             self.blocks.append(_MatrixBlock(ents, take, blocks, *_entry_rows_cols(rows, cols, take), size))
-        nrow = V0.dofmap.index_map.size_local * V0.dofmap.index_map_bs
-        ncol = V1.dofmap.index_map.size_local * V1.dofmap.index_map_bs
+        nrow, ncol = (V.dofmap.index_map_bs * (V.dofmap.index_map.size_local + V.dofmap.index_map.num_ghosts)
+                      for V in (V0, V1))    # the rank's owned and ghost dofs (all in serial)
         self.order, self.rank = self._numbering(order, nrow, ncol)
         self._build_pattern(nrow, ncol)
         self.block = block
@@ -446,6 +463,9 @@ class FastMatrix:
         if self._to_data is not None:
             self.diag = self._to_data[self.diag]
             self.A = None
+        elif self.distributed:
+            self.A = (create_matrix(form) if self.facet_blocks is None
+                      else facet_block_matrix(form, self.facet_blocks))
         else:
             self.A = PETSc.Mat().createAIJWithArrays((nrow, ncol), (self.indptr, self.indices, self.data),
                                                      comm=PETSc.COMM_SELF)
@@ -538,8 +558,9 @@ class FastMatrix:
             if V1.contains(bc.function_space):
                 bc1[dofs] = 1
         diag = []
+        owned = V0.dofmap.index_map.size_local * V0.dofmap.index_map_bs   # the owner sets a diagonal
         if V0.contains(V1) and V1.contains(V0):
-            for r in self.rank[np.flatnonzero(bc0)]:
+            for r in self.rank[np.flatnonzero(bc0[:owned])]:
                 lo, hi = self.indptr[r], self.indptr[r + 1]
                 q = lo + np.searchsorted(self.indices[lo:hi], r)
                 if q >= hi or self.indices[q] != r:
@@ -580,12 +601,31 @@ class FastMatrix:
                 _tabulate_scatter(ents.kernel, self.data, blk.pos, blk.take, blk.size, coefficients, consts,
                                   ents.coords, ents.local, ents.perm, blk.slot, blk.keep)
         self.data[self.diag] = 1.0
+        if self.distributed:
+            self.A.zeroEntries()
+            self.A.setValuesLocalCSR(self.indptr, self.indices, self.data, addv=PETSc.InsertMode.ADD_VALUES)
         if self.A is not None:
             self.A.assemble()   # MatAssemblyEnd: a new state, so the preconditioner is rebuilt
         if not self._checked:
-            self._check_against_dolfinx()
+            self._check_product() if self.distributed else self._check_against_dolfinx()
             self._checked = True
         return self.A
+
+    def _check_product(self):
+        """Under MPI: RuntimeError unless A x = A_dolfinx x to CHECK_RTOL for a random x (dolfinx's
+        assemble_matrix of the form, its own pattern)."""
+        ref = assemble_matrix(self.form, bcs=self.bcs)
+        ref.assemble()
+        x = ref.createVecRight()
+        x.setRandom(PETSc.Random().create(ref.comm))
+        y_ref, y = ref.createVecLeft(), self.A.createVecLeft()
+        ref.mult(x, y_ref)
+        self.A.mult(x, y)
+        y.axpy(-1.0, y_ref)
+        mismatch, scale = y.norm(PETSc.NormType.INFINITY), y_ref.norm(PETSc.NormType.INFINITY)
+        ref.destroy()
+        if not mismatch <= CHECK_RTOL * max(scale, 1e-300):
+            raise RuntimeError(f"fast_assembly: A x differs from dolfinx's by {mismatch:.3e} (max |A x| {scale:.3e})")
 
     def _check_skipped(self, coeffs, consts):
         """ValueError if an undeclared (test, trial) block of a facet tensor has a nonzero entry."""

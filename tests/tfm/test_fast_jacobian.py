@@ -63,7 +63,7 @@ def _run(monkeypatch, fast):
     """STEPS steps of the jet column; (fields per sub-space, reports)."""
     with monkeypatch.context() as m:
         if not fast:
-            m.setattr(solver_module, "fast_assembly_supported", lambda form: False)
+            m.setattr(solver_module, "fast_assembly_supported", lambda form, **kw: False)
         solver = _jet_solver()
         assert (solver._problem.fast is not None) == fast
         reports = [solver.step() for _ in range(STEPS)]

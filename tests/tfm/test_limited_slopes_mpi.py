@@ -4,15 +4,7 @@ A field of many local extrema (a hash of the cell centre, in [0, 0.65]) on cross
 the vertex bounds of cells on the partition depend on cells of the other rank: each rank's owned
 cells (and their ghost copies) must carry the serial run's limited slopes, matched by cell centre.
 """
-import os
-import shutil
-import subprocess
-import sys
-
 import numpy as np
-import pytest
-
-MPIRUN = shutil.which("mpirun")
 
 SCRIPT = '''
 import sys
@@ -33,17 +25,8 @@ np.savez(f"{sys.argv[1]}.{MPI.COMM_WORLD.rank}.npz", centres=slopes.centres, q=q
 '''
 
 
-def _run(tmp_path, ranks):
-    script = tmp_path / "slopes.py"
-    script.write_text(SCRIPT)
-    stem = tmp_path / f"n{ranks}"
-    cmd = [sys.executable, str(script), str(stem)]
-    if ranks > 1:
-        cmd = [MPIRUN, "--allow-run-as-root", "--oversubscribe", "-n", str(ranks), *cmd]
-    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-    env["PYTHONPATH"] = os.pathsep.join([os.getcwd(), env.get("PYTHONPATH", "")])
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=env)
-    assert done.returncode == 0, done.stderr[-2000:]
+def _run(run_ranks, ranks):
+    stem = run_ranks(SCRIPT, ranks)
     return [np.load(f"{stem}.{r}.npz") for r in range(ranks)]
 
 
@@ -56,10 +39,9 @@ def _by_centre(parts, owned_only=True):
     return out
 
 
-@pytest.mark.skipif(MPIRUN is None, reason="mpirun is not installed")
-def test_two_ranks_give_the_serial_slopes(tmp_path):
-    serial = {k: v[0] for k, v in _by_centre(_run(tmp_path, 1)).items()}
-    parts = _run(tmp_path, 2)
+def test_two_ranks_give_the_serial_slopes(run_ranks):
+    serial = {k: v[0] for k, v in _by_centre(_run(run_ranks, 1)).items()}
+    parts = _run(run_ranks, 2)
     owned = _by_centre(parts)
     assert sorted(owned) == sorted(serial) and all(len(v) == 1 for v in owned.values())
     limited = sum(1 for k in serial if 0.0 < np.abs(serial[k]).max())
