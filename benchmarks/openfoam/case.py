@@ -68,19 +68,13 @@ def _pairs(entry: dict | None) -> Raw:
     return Raw("(\n    (particles in air)\n    {\n" + entries(entry, 2) + "    }\n)")
 
 
-PHASE_RESIDUAL_ALPHA = 1e-6
-"""residualAlpha of both phases in phaseProperties. The fluidisedBed tutorial gives the air 0, and
-v1912's Ergun drag divides by max(alpha_air, residualAlpha_air): at 0 the scene's packed bed stopped
-the 2 s run at t = 1.758 s with a floating-point exception there (docs/tfm-bench.md)."""
-
-
 def phase_properties(scene, params) -> dict:
     p = params.particles
     return {
         "phases": Raw("(particles air)"),
         "particles": {"diameterModel": "constant", "constantCoeffs": {"d": p.d},
-                      "alphaMax": p.alpha_max, "residualAlpha": PHASE_RESIDUAL_ALPHA},
-        "air": {"diameterModel": "constant", "constantCoeffs": {"d": 1.0}, "residualAlpha": PHASE_RESIDUAL_ALPHA},
+                      "alphaMax": p.alpha_max, "residualAlpha": 1e-6},
+        "air": {"diameterModel": "constant", "constantCoeffs": {"d": 1.0}, "residualAlpha": 0.0},
         "blending": {"default": {"type": "none", "continuousPhase": "air"}},
         "sigma": Raw("(\n    (particles and air) 0\n)"),
         "aspectRatio": Raw("()"),

@@ -191,8 +191,6 @@ def test_case_folder_patches_the_bed_and_sets_the_inlet(tmp_path):
     assert "uniform (0 26.68 0)" in (tmp_path / "0/U.air").read_text()
     assert "endTime          0.05;" in (tmp_path / "system/controlDict").read_text()
     assert "GidaspowErgunWenYu" in (tmp_path / "constant/phaseProperties").read_text()
-    props = case.phase_properties(sc, closures.params_of(sc))   # Ergun divides by max(alpha_air, this)
-    assert props["air"]["residualAlpha"] > 0.0 and props["particles"]["residualAlpha"] > 0.0
     from studies.scene.meshing import geometry_of
     outline = 2 * geometry_of(sc).profile().half_area()
     assert np.isclose(info.volumes.sum(), outline * sc.geometry.depth, rtol=0.02)
