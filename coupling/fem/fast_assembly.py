@@ -98,6 +98,10 @@ def _local_cells(mesh):
 def supported(form, distributed=False) -> bool:
     """Whether the bilinear form ``form`` (compiled dolfinx Form) can be assembled by FastMatrix;
     ``distributed``: also under MPI (FastMatrix without ``order`` and ``block``)."""
+    return _supported_matrix(form, distributed)
+
+
+def _supported_matrix(form, distributed):
     return _supported(form, 2, {_CELL, _EXTERIOR_FACET, _INTERIOR_FACET}, distributed)
 
 
@@ -429,7 +433,7 @@ class FastMatrix:
 
     def __init__(self, form, bcs, facet_blocks=None, order=None, block=1):
         self.distributed = form.mesh.comm.size > 1
-        if not supported(form, distributed=order is None and block == 1):
+        if not _supported_matrix(form, distributed=order is None and block == 1):
             raise ValueError("fast_assembly: form not supported (parallel with order or block, dof "
                              "transformations or non-affine cells); use dolfinx's assembler")
         self.form, self.bcs = form, bcs
