@@ -13,7 +13,7 @@ transported granular temperature (GranularTemperaturePDE) the step uses the Thet
 step, and each accepted step is followed by one linear DG0 step of the granular energy balance
 (tfm.granular_energy_step) from the new state. Newton starts from the last state carried on at the
 last step's rate of change (TimeStepping.initial_guess 'extrapolated'), or from the last state. Each Newton
-correction solves the assembled Jacobian (coupling.fem.fast_assembly in serial runs, with only the
+correction solves the assembled Jacobian (coupling.fem.fast_assembly, serial or MPI, with only the
 SOLIDS_FLUX_BLOCKS of the interior-facet terms in its pattern) by GMRES (right-preconditioned, so to KRYLOV_RTOL of the
 true residual: an inexact Newton step) preconditioned by an LU factorisation (MUMPS, pivoting, its
 own fill-reducing ordering) of the Jacobian of an earlier iterate, often of an earlier step. The

@@ -75,7 +75,8 @@ _INTERIOR_FACET = cpp.fem.IntegralType.interior_facet
 _UFCX_TYPE = {_CELL: 0, _EXTERIOR_FACET: 1, _INTERIOR_FACET: 2}   # ufcx_integral_type
 
 CHECK_RTOL = 1e-11
-"""First-assembly check: |fast - dolfinx| <= CHECK_RTOL max|dolfinx| entry by entry (summation order)."""
+"""First-assembly check: |fast - dolfinx| <= CHECK_RTOL max|dolfinx| entry by entry (summation order);
+under MPI the same bound on the product with a random vector."""
 
 
 def _supported(form, rank, kinds, distributed=False) -> bool:
@@ -102,6 +103,7 @@ def supported(form, distributed=False) -> bool:
 
 
 def _supported_matrix(form, distributed):
+    """supported(), for FastMatrix itself (tests may replace ``supported`` to force the fallback)."""
     return _supported(form, 2, {_CELL, _EXTERIOR_FACET, _INTERIOR_FACET}, distributed)
 
 
