@@ -27,7 +27,7 @@ from dolfinx.fem.petsc import assemble_matrix, create_matrix
 from petsc4py import PETSc
 
 CHECK_RTOL = 1e-11
-"""check_dropped: |A_full x - A x| <= CHECK_RTOL |A_full x| for a random x."""
+"""check_dropped: max |A_full x - A x| <= CHECK_RTOL max |A_full x| for a random x."""
 
 
 def facet_block_matrix(form, facet_blocks):
@@ -68,19 +68,26 @@ def facet_block_matrix(form, facet_blocks):
     return A
 
 
+def product_mismatch(A, form, bcs):
+    """(max |A_ref x - A x|, max |A_ref x|) for a random x, A_ref dolfinx's assemble_matrix of ``form``
+    with ``bcs`` on dolfinx's own pattern: how far the assembled ``A`` is from dolfinx's matrix."""
+    ref = create_matrix(form)
+    assemble_matrix(ref, form, bcs=bcs)
+    ref.assemble()
+    x = ref.createVecRight()
+    x.setRandom(PETSc.Random().create(ref.comm))
+    y_ref, y = ref.createVecLeft(), A.createVecLeft()
+    ref.mult(x, y_ref)
+    A.mult(x, y)
+    y.axpy(-1.0, y_ref)
+    ref.destroy()
+    return y.norm(PETSc.NormType.INFINITY), y_ref.norm(PETSc.NormType.INFINITY)
+
+
 def check_dropped(A, form, bcs):
     """Raise ValueError unless the assembled ``A`` (this module's pattern) acts as dolfinx's matrix of
     ``form`` on its full pattern: the dropped facet entries were zero (CHECK_RTOL, a random vector)."""
-    full = create_matrix(form)
-    assemble_matrix(full, form, bcs=bcs)
-    full.assemble()
-    x = full.createVecRight()
-    x.setRandom(PETSc.Random().create(full.comm))
-    y_full, y = full.createVecLeft(), A.createVecLeft()
-    full.mult(x, y_full)
-    A.mult(x, y)
-    y.axpy(-1.0, y_full)
-    if y.norm() > CHECK_RTOL * y_full.norm():
+    mismatch, scale = product_mismatch(A, form, bcs)
+    if not mismatch <= CHECK_RTOL * max(scale, 1e-300):
         raise ValueError(f"facet_block_matrix: the dropped facet entries are not zero (|A_full x - A x| = "
-                         f"{y.norm():.3e}, |A_full x| = {y_full.norm():.3e}): the form couples other blocks")
-    full.destroy()
+                         f"{mismatch:.3e}, |A_full x| = {scale:.3e}): the form couples other blocks")

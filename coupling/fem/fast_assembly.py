@@ -62,7 +62,7 @@ from dolfinx.fem.petsc import assemble_matrix, create_matrix
 from numba import njit, prange
 from petsc4py import PETSc
 
-from coupling.fem.facet_block_pattern import facet_block_matrix
+from coupling.fem.facet_block_pattern import facet_block_matrix, product_mismatch
 
 _ffi = cffi.FFI()
 # void tabulate_tensor(double* A, const double* w, const double* c, const double* coordinate_dofs,
@@ -620,16 +620,7 @@ class FastMatrix:
     def _check_product(self):
         """Under MPI: RuntimeError unless A x = A_dolfinx x to CHECK_RTOL for a random x (dolfinx's
         assemble_matrix of the form, its own pattern)."""
-        ref = assemble_matrix(self.form, bcs=self.bcs)
-        ref.assemble()
-        x = ref.createVecRight()
-        x.setRandom(PETSc.Random().create(ref.comm))
-        y_ref, y = ref.createVecLeft(), self.A.createVecLeft()
-        ref.mult(x, y_ref)
-        self.A.mult(x, y)
-        y.axpy(-1.0, y_ref)
-        mismatch, scale = y.norm(PETSc.NormType.INFINITY), y_ref.norm(PETSc.NormType.INFINITY)
-        ref.destroy()
+        mismatch, scale = product_mismatch(self.A, self.form, self.bcs)
         if not mismatch <= CHECK_RTOL * max(scale, 1e-300):
             raise RuntimeError(f"fast_assembly: A x differs from dolfinx's by {mismatch:.3e} (max |A x| {scale:.3e})")
 
