@@ -12,6 +12,14 @@ on a mean cell of area A: momentum rho_s g A (the bed weight the gas pressure ca
 u_in sqrt(A) (the inflow through a cell), solids continuity alpha_max A / dt. It is the per-variable
 test of most multiphysics Newton solvers (e.g. the nonlinear tolerances per variable of MOOSE and
 of MFIX's normalised residuals, Syamlal 1998).
+
+With ``decrease`` (alpha) the test also ends the solve when a full Newton step X - Y did not reduce
+the residual enough, the sufficient-decrease (Armijo) test of a backtracking search with the
+Newton slope -||F||^2 (Dennis and Schnabel 1996, sec. 6.3):
+
+    ||F(X - Y)||^2 > (1 - 2 alpha) ||F(X)||^2   ->   DIVERGED_LINE_SEARCH,
+
+so that the caller cuts dt instead of damping the step (tfm.solver.LINE_SEARCHES).
 """
 from __future__ import annotations
 
@@ -24,11 +32,13 @@ class BlockConvergence:
     """SNES convergence test (``snes.setConvergenceTest(test)``) over named blocks of owned rows.
 
     ``blocks``: {name: owned row indices}; ``scales()``: {name: scale per row} at the current step;
-    ``last``: the block norms and thresholds of the last iterate (for reports)."""
+    ``last``: the block norms and thresholds of the last iterate (for reports); ``decrease``: the
+    Armijo fraction alpha of the module docstring, None for no decrease test."""
 
-    def __init__(self, comm, blocks, scales, rtol, atol, max_it):
+    def __init__(self, comm, blocks, scales, rtol, atol, max_it, decrease=None):
         self.comm, self.blocks, self.scales = comm, blocks, scales
         self.rtol, self.atol, self.max_it = rtol, atol, max_it
+        self.decrease, self._fnorm = decrease, None
         counts = {k: comm.allreduce(len(v), op=MPI.SUM) for k, v in blocks.items()}
         self._sqrt_rows = {k: np.sqrt(max(n, 1)) for k, n in counts.items()}
         self.initial, self.last = {}, {}
@@ -56,6 +66,9 @@ class BlockConvergence:
         self.last = {k: (current[k], limits[k]) for k in current}
         if all(current[k] <= limits[k] for k in current):
             return PETSc.SNES.ConvergedReason.CONVERGED_FNORM_ABS
+        previous, self._fnorm = self._fnorm, norms[2]
+        if self.decrease is not None and it > 0 and norms[2] ** 2 > (1.0 - 2.0 * self.decrease) * previous ** 2:
+            return PETSc.SNES.ConvergedReason.DIVERGED_LINE_SEARCH
         if it >= self.max_it:
             return PETSc.SNES.ConvergedReason.DIVERGED_MAX_IT
         return PETSc.SNES.ConvergedReason.ITERATING

@@ -19,8 +19,8 @@ true residual: an inexact Newton step) preconditioned by an LU factorisation (MU
 own fill-reducing ordering) of the Jacobian of an earlier iterate, often of an earlier step. The
 factorisation (2 s for the 24k unknowns of zhao2008-slot at d_m/d_p = 4, against 0.3 s for
 assembling the Jacobian) is renewed only when the last GMRES solve needed more than
-REFACTOR_AFTER iterations or stopped short of KRYLOV_RTOL (its correction is still used: the line
-search judges it). A step that fails with old factorisations is retried once at the same dt with a
+REFACTOR_AFTER iterations or stopped short of KRYLOV_RTOL (its correction is still used: the decrease
+test of the monotone try, LINE_SEARCHES, judges it). A step that fails with old factorisations is retried once at the same dt with a
 new factorisation at every Newton iterate (the scheme without reuse) before dt is cut. A step is
 rejected and retried from the saved state with dt/2 when Newton fails (or the factorisation), when a
 field is not finite, when alpha_s < -BOUND_TOL or alpha_s > alpha_max + OVERPACK_TOL, or when the solids
@@ -167,29 +167,55 @@ NEWTON_BLOCK_ATOL = 1e-10
 a converged step leaves no block with a residual above 1e-10 of one term of its equation per row
 (1e-8 left a resumed run 2.8e-8 away from the straight one, tests/studies/runs/test_run_tfm.py)."""
 
-LINE_SEARCHES = ("bt", "basic")
-"""PETSc line searches of the Newton step: backtracking (bt) first, full steps (basic) when it
-fails. A step starts with the one that converged the last step; the other is tried, with fresh
-factorisations, before dt is cut. The Jacobian is that of the step's residual with some coefficients
-held at the old state (g0 and beta in the implicit Theta, the limited slopes of the solids fraction),
-so its direction need not decrease ||F||, and which search converges depends on the flow
-(zhao2008-slot at d_m/d_p = 5, 0.06 s, CPU time of one process, 2026-12-23):
+LINE_SEARCHES = ("monotone", "basic")
+"""The two Newton tries of a step, both with full steps X - Y (PETSc line search basic): monotone
+first, which ends the solve at the first step that does not reduce ||F||_2 enough (Armijo fraction
+SUFFICIENT_DECREASE, tfm.block_convergence), then basic, which takes the steps unchecked. A step
+starts with the one that converged the last step; the other is tried, with fresh factorisations,
+before dt is cut. Where the full step fails, dt is cut rather than the step damped: the time step is
+the continuation parameter (Kelley and Keyes 1998). The Jacobian is that of the step's residual
+with some coefficients held at the old state (g0 and beta in the implicit Theta, the limited slopes
+of the solids fraction), so its direction need not decrease ||F||; damped steps along it creep and
+can end on a spurious root. Which try converges depends on the flow (zhao2008-slot at d_m/d_p = 5,
+0.06 s, CPU time of one process, 2026-12-23, with the bt that acted as the monotone try, below):
 
-- the packed bed under a weak jet (15 % of the inlet velocity): bt rejected the first direction of
-  45 steps (SNES DIVERGED_LINE_SEARCH at iteration 0), each rejection cut dt: 345 steps, 119 LU,
-  50 s; full steps converge in 2 iterations: 120 steps, no cut, 24 LU, 13 s;
-- the packed start under the full jet: full steps failed (NaN states) 157 times in 150 steps, bt
-  does not (150 steps, 7 cuts, 64 LU, 24 s with bt alone)."""
+- the packed bed under a weak jet (15 % of the inlet velocity): the monotone try ended at the first
+  step of 45 steps, each cutting dt: 345 steps, 119 LU, 50 s; unchecked full steps converge in 2
+  iterations: 120 steps, no cut, 24 LU, 13 s;
+- the packed start under the full jet: unchecked full steps failed (NaN states) 157 times in 150
+  steps, the monotone try does not (150 steps, 7 cuts, 64 LU, 24 s with it alone).
+
+Against a damped Newton step, measured on zhao2008-slot (CPU time of one process beside another,
+2026-12-24), against PETSc's backtracking (bt) in place of the monotone try:
+
+- packed start under the full jet, d_m/d_p = 2, 34,668 unknowns: bt took 421 s and 143 LU for the
+  first 20 steps (4.7 ms of flow), crawling at lambda = 0.1 to max_it 25; bt that gives up below
+  lambda = 0.1 (snes_linesearch_minlambda) stopped the run at t = 12 ms on a converged state whose
+  solids ran at 54 m/s, faster than any gas; the monotone try: 20 steps in 194 s and 62 LU, 50 ms
+  in 193 steps, 284 LU, 1,040 s (54 failed tries, 265 s of it);
+- d_m/d_p = 4 to 50 ms: bt 107 steps, 198 LU, 101 s; bt giving up below 0.1: 137 LU, 79 s;
+  monotone 107 steps, 131 LU, 84 s;
+- the packed bed under a weak jet (tests/tfm/test_line_search.py, 16 steps): bt 62 Newton
+  iterations, 37 LU; bt giving up below 0.1: 47, 12; monotone 47, 12.
+
+(Until 2026-12-24 the first try was PETSc's bt handed the solver's own state vector, which the
+residual callback overwrites: every trial point after the full step moved the base point, so
+backtracking never succeeded and bt acted as the monotone try does now (the same steps and
+failed tries on the three cases above, LU within one), which the runs and figures before that date used.)"""
+
+SUFFICIENT_DECREASE = 1e-4
+"""Armijo fraction alpha of the monotone try, PETSc's bt default (tfm.block_convergence)."""
 
 SEARCH_BACKOFF = 500
-"""Accepted steps after the other line search failed its try before it is tried again; only
-backtracking is tried at every cut dt whatever its last try (at t = 1.283 s of the zhao2008-slot
-staircase, 0.2 of the inlet velocity, full steps failed down to the floor dt where backtracking went
-on at half the dt; tried at every cut dt, full steps took 89 LU in the first 0.06 s of the packed
-start under the full jet against 64 with backtracking alone). A try
-refactorises at every Newton iterate: at the packed start under the full jet the one failed try of
-full steps cost 21 LU factorisations (the first 0.06 s took 85 LU against 64 with backtracking
-alone). 500 steps are 0.25 s at the scene's dt, shorter than a hold of `spoutbed spouting`."""
+"""Accepted steps after the other try failed before it is tried again; only the monotone try is
+made at every cut dt whatever its last try (figures with the bt that acted as it, LINE_SEARCHES: at
+t = 1.283 s of the zhao2008-slot staircase, 0.2 of the inlet velocity, unchecked full steps failed
+down to the floor dt where the monotone try went on at half the dt; tried at every cut dt,
+unchecked full steps took 89 LU in the first 0.06 s of the packed start under the full jet against
+64 with the monotone try alone). A try refactorises at every Newton iterate: at the packed start
+under the full jet the one failed try of unchecked full steps cost 21 LU factorisations (the first
+0.06 s took 85 LU against 64 with the monotone try alone). 500 steps are 0.25 s at the scene's dt,
+shorter than a hold of `spoutbed spouting`."""
 
 KRYLOV_RTOL = 1e-6
 """GMRES stops when the true residual of the Newton correction is this fraction of the Newton
@@ -289,10 +315,16 @@ class _NewtonProblem:
             return tuple(facet_block_matrix(self.a, self.facet_blocks) for _ in range(2))
         return create_matrix(self.a), create_matrix(self.a)
 
-    def F(self, snes, x, b):
-        x.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
-        x.copy(self.w.vector)
+    def _set_state(self, x):
+        """w := x, ghosts included (x must not be w's own vector while SNES searches along a line:
+        TFMSolver._newton_once)."""
+        if x.handle != self.w.vector.handle:
+            x.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
+            x.copy(self.w.vector)
         self.w.x.scatter_forward()
+
+    def F(self, snes, x, b):
+        self._set_state(x)
         with b.localForm() as local:
             local.set(0.0)
         assemble_vector(b, self.L)
@@ -301,6 +333,7 @@ class _NewtonProblem:
         set_bc(b, self.bcs, x, -1.0)
 
     def J(self, snes, x, A, P):
+        self._set_state(x)   # as F (SNES evaluated F there last, but J depends on x alone)
         if self.fast is not None:
             self.fast.assemble()   # into A, which is self.fast.A
         else:
@@ -342,6 +375,9 @@ class TFMSolver:
         self.wall_velocity = None if wall_velocity is None else self._wall_value(SOLIDS_VELOCITY)
         self.periodic_sides = periodic_sides
         self.w, self.w_n = fem.Function(self.W), fem.Function(self.W)
+        # Newton's own iterate: the residual callback writes every state it is asked for into w, so
+        # the line search's base point must be another vector (``_newton_once``)
+        self._x = self.w.vector.duplicate()
         self.theta = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="theta")
         self.c = _constants(mesh, params)
         self.t = 0.0
@@ -574,7 +610,8 @@ class TFMSolver:
         return k_g, solids_sink_coefficient(a, c.rho_s, self.theta, g0, c.alpha_max, specularity, gap)
 
     def _make_snes(self, rtol, atol, max_it, line_search):
-        """Newton (PETSc newtonls) with the given line search on the coupled residual, its Jacobian
+        """Newton (PETSc newtonls) with full steps, checked for decrease when ``line_search`` is
+        monotone (LINE_SEARCHES), on the coupled residual, its Jacobian
         into the problem's matrix A, LU (MUMPS) of a copy P as GMRES's preconditioner."""
         snes = PETSc.SNES().create(self.mesh.comm)
         b = create_vector(self._problem.L)
@@ -583,8 +620,10 @@ class TFMSolver:
         snes.setJacobian(self._problem.J, A, P)
         snes.setType("newtonls")
         snes.setTolerances(rtol=rtol, atol=atol, stol=1e-14, max_it=max_it)
+        monotone = line_search == LINE_SEARCHES[0]
         self.convergence = BlockConvergence(self.mesh.comm, self._block_rows(), self._block_scales,
-                                            rtol=rtol, atol=NEWTON_BLOCK_ATOL, max_it=max_it)
+                                            rtol=rtol, atol=NEWTON_BLOCK_ATOL, max_it=max_it,
+                                            decrease=SUFFICIENT_DECREASE if monotone else None)
         snes.setConvergenceTest(self.convergence)
         ksp = snes.getKSP()
         ksp.setType("gmres")
@@ -599,12 +638,12 @@ class TFMSolver:
         pc.setFactorSolverType("mumps")
         snes.setErrorIfNotConverged(False)
         snes.setMaxLinearSolveFailures(max_it + 1)  # a short GMRES solve is a usable inexact step
-        # the line search of this SNES through the options database (petsc4py here has no
-        # SNES.getLineSearch), unless the user gave one; then the user's PETSc options over these
+        # full steps (LINE_SEARCHES) through the options database (petsc4py here has no
+        # SNES.getLineSearch), unless the user gave a line search; then the user's options over these
         opts, name = PETSc.Options(), "tfm_snes_linesearch_type"
         ours = not opts.hasName(name)
         if ours:
-            opts[name] = line_search
+            opts[name] = "basic"
         configure(snes, "tfm_")   # coupling.fem.petsc_options
         if ours:
             opts.delValue(name)
@@ -772,8 +811,8 @@ class TFMSolver:
         that failed with old factorisations or from an extrapolated start is retried once from the old
         state, refactorising at every iterate; one that
         still failed is retried once with the other line search before the caller cuts dt, and that
-        search is kept when it converges. Full steps are tried only when they have not failed a try
-        in the last SEARCH_BACKOFF accepted steps; backtracking (LINE_SEARCHES[0]) also at every
+        search is kept when it converges. Unchecked full steps (basic) are tried only when they have not failed a try
+        in the last SEARCH_BACKOFF accepted steps; the monotone try (LINE_SEARCHES[0]) also at every
         ``cut`` dt of a step whatever its last try."""
         self._stale_used = False
         snes = self._snes_with(self.line_search)
@@ -837,11 +876,14 @@ class TFMSolver:
         self.w.x.array[:] = self.w_n.x.array if start is None else start
         set_bc(self.w.vector, self.bcs)
         self.w.x.scatter_forward()
+        self.w.vector.copy(self._x)
         try:
-            snes.solve(None, self.w.vector)
+            snes.solve(None, self._x)
         except PETSc.Error as exc:  # a failed factorisation
             return False, snes.getIterationNumber(), f"PETSc error {exc}"
-        self.w.x.scatter_forward()
+        finally:   # the iterate Newton ended on, not the line search's last trial
+            self._x.copy(self.w.vector)
+            self.w.x.scatter_forward()
         reason = snes.getConvergedReason()
         ksp_reason = snes.getKSP().getConvergedReason()
         if reason <= 0:

@@ -14,7 +14,8 @@ from __future__ import annotations
 from petsc4py import PETSc
 
 PREFIXES = {
-    "tfm_": "TFM coupled step: SNES newtonls, line search bt (basic, full steps, when it fails), converged by "
+    "tfm_": "TFM coupled step: SNES newtonls, full steps (line search basic) checked for decrease, then unchecked "
+            "when that fails (tfm.solver.LINE_SEARCHES), converged by "
             "the per-field block test of tfm.block_convergence (not by snes_rtol/snes_atol), its KSP "
             "(tfm_ksp_: gmres, right preconditioning) and PC (tfm_pc_: lu, MUMPS, refactorised when it "
             "goes stale)",

@@ -49,3 +49,26 @@ def test_nan_and_iteration_limit():
     test(_snes([1.0, 1.0, 1.0]), 0, (0.0, 0.0, 1.7))
     assert test(_snes([1.0, 1.0, 1.0]), 1, (0.0, 0.0, np.nan)) == PETSc.SNES.ConvergedReason.DIVERGED_FNORM_NAN
     assert test(_snes([0.5, 0.5, 0.5]), 25, (0.0, 0.0, 0.9)) == PETSc.SNES.ConvergedReason.DIVERGED_MAX_IT
+
+
+def test_a_full_step_without_sufficient_decrease_ends_the_solve():
+    """With decrease alpha the solve ends (DIVERGED_LINE_SEARCH) at an iterate whose ||F||^2 is above
+    (1 - 2 alpha) ||F_prev||^2 (Dennis and Schnabel 1996, Sec. 6.3), computed here from the formula:
+    just below the bound iterates on, just above it diverges; without alpha the same rise iterates on."""
+    alpha = 1e-2
+    f0 = np.linalg.norm([1.0, 1.0, 1.0])
+    bound = np.sqrt(1.0 - 2.0 * alpha) * f0
+    iterating = PETSc.SNES.ConvergedReason.ITERATING
+    for decrease, above, expected in ((alpha, 1 - 1e-9, iterating), (alpha, 1 + 1e-9, PETSc.SNES.ConvergedReason.DIVERGED_LINE_SEARCH),
+                                      (None, 1 + 1e-9, iterating), (None, 2.0, iterating)):
+        test = BlockConvergence(MPI.COMM_SELF, {"all": np.array([0, 1, 2], dtype=np.int32)}, lambda: {"all": 1e-12},
+                                rtol=1e-12, atol=1e-12, max_it=25, decrease=decrease)
+        assert test(_snes([1.0, 1.0, 1.0]), 0, (0.0, 0.0, f0)) == iterating
+        fnorm = above * bound
+        assert test(_snes(np.full(3, fnorm / np.sqrt(3))), 1, (0.0, 0.0, fnorm)) == expected, (decrease, above)
+    # the test compares each iterate with the one before it, not with the start
+    test = BlockConvergence(MPI.COMM_SELF, {"all": np.array([0, 1, 2], dtype=np.int32)}, lambda: {"all": 1e-12},
+                            rtol=1e-12, atol=1e-12, max_it=25, decrease=alpha)
+    for it, fnorm in enumerate((f0, 0.5 * f0, 0.6 * f0)):
+        reason = test(_snes(np.full(3, fnorm / np.sqrt(3))), it, (0.0, 0.0, fnorm))
+    assert reason == PETSc.SNES.ConvergedReason.DIVERGED_LINE_SEARCH
