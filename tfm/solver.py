@@ -181,9 +181,9 @@ of the solids fraction), so its direction need not decrease ||F||; damped steps 
 can end on a spurious root. Which try converges depends on the flow (zhao2008-slot at d_m/d_p = 5,
 0.06 s, CPU time of one process, 2026-12-23, with the bt that acted as the monotone try, below):
 
-- the packed bed under a weak jet (15 % of the inlet velocity): the monotone try ended at the first
-  step of 45 steps, each cutting dt: 345 steps, 119 LU, 50 s; unchecked full steps converge in 2
-  iterations: 120 steps, no cut, 24 LU, 13 s;
+- the packed bed under a weak jet (15 % of the inlet velocity): the monotone try rejected the first
+  Newton step of 45 time steps, each rejection cutting dt: 345 steps, 119 LU, 50 s; unchecked full
+  steps converge in 2 iterations: 120 steps, no cut, 24 LU, 13 s;
 - the packed start under the full jet: unchecked full steps failed (NaN states) 157 times in 150
   steps, the monotone try does not (150 steps, 7 cuts, 64 LU, 24 s with it alone).
 
