@@ -818,10 +818,7 @@ class TFMSolver:
         (at the d_m/d_p = 2 packed start to 50 ms the five such retries from the last state all
         failed; not made, and the 19 retries after an extrapolated start made without refactoring:
         the same 193 steps and 875 Newton iterations, 248 against 284 LU, 49 against 54 failed
-        tries; its first 100 steps side by side with the rule before: 159 against 181 LU, 4,776
-        against 4,658 triangular solves, PETSc's factorisation time 559 against 629 s and its
-        solves' 261 against 247 s, 644 against 701 CPU s; d_m/d_p = 4 unchanged, its 7 failures
-        being at the first step). One that
+        tries; d_m/d_p = 4 unchanged, its 7 failures being at the first step). One that
         still failed is retried once with the other line search before the caller cuts dt, and that
         search is kept when it converges. Unchecked full steps (basic) are tried only when they have not failed a try
         in the last SEARCH_BACKOFF accepted steps; the monotone try (LINE_SEARCHES[0]) also at every
