@@ -20,10 +20,8 @@ own fill-reducing ordering) of the Jacobian of an earlier iterate, often of an e
 factorisation (2 s for the 24k unknowns of zhao2008-slot at d_m/d_p = 4, against 0.3 s for
 assembling the Jacobian) is renewed only when the last GMRES solve needed more than
 REFACTOR_AFTER iterations or stopped short of KRYLOV_RTOL (its correction is still used: the decrease
-test of the monotone try, LINE_SEARCHES, judges it). A step that fails from an extrapolated start,
-or after a GMRES solve stopped short with an old factorisation, is retried once from the last state
-at the same dt, with a new factorisation at every Newton iterate (the scheme without reuse) after a
-short solve, before dt is cut (``_newton``). A step is
+test of the monotone try, LINE_SEARCHES, judges it). A step that fails with old factorisations is retried once at the same dt with a
+new factorisation at every Newton iterate (the scheme without reuse) before dt is cut. A step is
 rejected and retried from the saved state with dt/2 when Newton fails (or the factorisation), when a
 field is not finite, when alpha_s < -BOUND_TOL or alpha_s > alpha_max + OVERPACK_TOL, or when the solids
 move faster than anything can drive them (SOLIDS_SPEED_FACTOR); dt grows back
@@ -421,7 +419,7 @@ class TFMSolver:
         if periodic_sides is not None:
             residual += self._x_periodic_terms()
         self._refactor = True
-        self._stale_used = self._linear_short = False
+        self._stale_used = False
         self._always_refactor = False
         self.factorisations = 0
         self._problem = _NewtonProblem(residual, self.w, self.bcs, refresh=self._refresh_factor,
@@ -810,15 +808,8 @@ class TFMSolver:
     def _newton(self, cut=False):
         """Solve F(w) = 0 from the old state; (converged, iterations, reason). The step starts with
         the line search that converged the last step (LINE_SEARCHES) from ``_first_iterate``; a solve
-        that failed from an extrapolated start, or with old factorisations and a GMRES solve that
-        stopped short of KRYLOV_RTOL, is retried once from the old state, refactorising at every
-        iterate only after such a short solve. When every GMRES solve reached KRYLOV_RTOL of the
-        true residual, the corrections are those of a fresh factorisation to that tolerance, so
-        fresh factorisations change nothing and a retry from the same start repeats the failure
-        (at the d_m/d_p = 2 packed start to 50 ms the five such retries from the last state all
-        failed; not made, and the 19 retries after an extrapolated start made without refactoring:
-        the same 193 steps and 875 Newton iterations, 248 against 284 LU, 49 against 54 failed
-        tries; d_m/d_p = 4 unchanged, its 7 failures being at the first step). One that
+        that failed with old factorisations or from an extrapolated start is retried once from the old
+        state, refactorising at every iterate; one that
         still failed is retried once with the other line search before the caller cuts dt, and that
         search is kept when it converges. Unchecked full steps (basic) are tried only when they have not failed a try
         in the last SEARCH_BACKOFF accepted steps; the monotone try (LINE_SEARCHES[0]) also at every
@@ -827,8 +818,8 @@ class TFMSolver:
         snes = self._snes_with(self.line_search)
         start = self._first_iterate()
         result = self._newton_once(snes, start)
-        if not result[0] and (start is not None or (self._stale_used and self._linear_short)):
-            result = self._refactoring(snes) if self._linear_short else self._newton_once(snes)
+        if not result[0] and (self._stale_used or start is not None):
+            result = self._refactoring(snes)
         other = next(name for name in LINE_SEARCHES if name != self.line_search)
         rested = self._accepted_total - self._search_failed_at.get(other, -SEARCH_BACKOFF) >= SEARCH_BACKOFF
         if not result[0] and (rested or (cut and other == LINE_SEARCHES[0])):
@@ -886,10 +877,8 @@ class TFMSolver:
         set_bc(self.w.vector, self.bcs)
         self.w.x.scatter_forward()
         self.w.vector.copy(self._x)
-        self._linear_short = True   # until SNES says otherwise
         try:
             snes.solve(None, self._x)
-            self._linear_short = snes.getLinearSolveFailures() > 0
         except PETSc.Error as exc:  # a failed factorisation
             return False, snes.getIterationNumber(), f"PETSc error {exc}"
         finally:   # the iterate Newton ended on, not the line search's last trial

@@ -129,34 +129,3 @@ def test_a_run_resumed_with_full_steps_steps_on():
     first_report = first.step()
     assert report.t == pytest.approx(first_report.t, rel=1e-14)
     assert np.max(np.abs(resumed.w.x.array - first.w.x.array)) <= 1e-8 * np.max(np.abs(first.w.x.array))
-
-
-def test_a_failure_with_accurate_linear_solves_is_not_repeated_from_the_same_start():
-    """A try from the last state whose GMRES solves all reached their tolerance gives, retried from
-    that state with fresh factorisations, the same corrections to that tolerance and so the same
-    failure: the solver cuts dt (or tries the other line search) instead (TFMSolver._newton). A try
-    from an extrapolated start is retried from the last state."""
-    solver = _solver(monotone_only=True)
-    calls = []
-    once = solver._newton_once
-
-    def logged(snes, start=None):
-        result = once(snes, start)
-        calls.append((float(solver.c.dt.value), snes, start is None, result[0], solver._linear_short))
-        return result
-
-    solver._newton_once = logged
-    s_backoff, tfm_solver.SEARCH_BACKOFF = tfm_solver.SEARCH_BACKOFF, 10 ** 9
-    try:
-        for _ in range(STEPS):
-            solver.step()
-    finally:
-        tfm_solver.SEARCH_BACKOFF = s_backoff
-    accurate = [i for i, (_, _, from_last, ok, short) in enumerate(calls[:-1]) if from_last and not ok and not short]
-    assert accurate, "no try from the last state failed with accurate linear solves: the check tests nothing"
-    for i in accurate:
-        dt, snes = calls[i][:2]
-        assert not (calls[i + 1][0] == dt and calls[i + 1][1] is snes and calls[i + 1][2]), (i, calls[i + 1])
-    extrapolated = [i for i, c in enumerate(calls[:-1]) if not c[2] and not c[3]]
-    for i in extrapolated:
-        assert calls[i + 1][0] == calls[i][0] and calls[i + 1][1] is calls[i][1] and calls[i + 1][2]
