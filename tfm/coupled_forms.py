@@ -8,7 +8,9 @@ by both phases), solids fraction DG0; alpha_g = 1 - alpha_s. Tested with (v_g, v
                                                           + beta (u_s - u_g)
   solids   a rho_s [(u_s - u_s^n)/dt + (grad u_s) u_s] = -a grad p - grad P_s(alpha_s) + div tau_s
                                                           + a rho_s g + beta (u_g - u_s)
-  (Eq. 2 in advective form, tfm.phase_momentum: continuity removes the u d(alpha rho)/dt terms)
+  (Eq. 2 in advective form, tfm.phase_momentum: continuity removes the u d(alpha rho)/dt terms; or,
+  ``solids_convection`` 'skew-symmetric', with half the solids continuity residual times u added back,
+  tfm.phase_momentum.skew_convection)
   mixture  div(a_g u_g + alpha_s u_s) = 0        (sum of the phase continuities, a_g + alpha_s = 1)
   solids continuity (alpha_s - alpha_s^n)/dt + div_h(alpha_s u_s) = 0   (DG0, upwind facet fluxes)
 
@@ -217,7 +219,7 @@ def streamline_upwind(alpha_n, rho, mu, beta, u_n, h, dt, v, residual, dx):
 def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, stabilise_pressure=False,
                      gas_advection="supg", solids_advection="supg", front_back=None, theta_old=None,
                      sources=None, reconstruction=None, ds_periodic=None, pspg_tau="transient",
-                     gas_eddy_viscosity=None, geometry=PLANAR, dS=ufl.dS):
+                     gas_eddy_viscosity=None, geometry=PLANAR, dS=ufl.dS, solids_convection="advective"):
     """F(w; tests) of the module docstring; ``c`` holds the fem.Constants (dt, rho_g, mu_g, rho_s, d,
     e, alpha_max, gravity vector g), ``ds_outflow`` the boundary solids may leave through, ``ds_all``
     the whole boundary (mixture-flux boundary term). ``stabilise_pressure`` adds to the mixture
@@ -241,7 +243,9 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
     flow independent of x satisfies the side rows as it does the periodic ones; or None.
     ``geometry``: the coordinates' operators (tfm.form_geometry.Planar or Axisymmetric) of the
     stresses and their contraction with the test functions; ``dx``, ``ds_*`` and ``dS`` (the interior
-    facets of the solids flux) are then that geometry's measures (weighted by 2 pi r when axisymmetric)."""
+    facets of the solids flux) are then that geometry's measures (weighted by 2 pi r when axisymmetric).
+    ``solids_convection``: 'advective' or 'skew-symmetric' (tfm.params.SOLIDS_CONVECTION; the latter
+    tfm.phase_momentum.skew_convection, its boundary term over ``ds_all``)."""
     u_g, u_s, p, alpha_s = ufl.split(w)
     u_gn, u_sn, _, alpha_sn = ufl.split(w_n)
     v_g, v_s, q, r = tests
@@ -277,7 +281,8 @@ def coupled_residual(w, w_n, tests, theta, c, closures, dx, ds_outflow, ds_all, 
         gas += streamline_upwind(alpha_gn, c.rho_g, alpha_gn * mu_g, beta, u_gn, h, c.dt, v_g, r_g, dx)
     gravity_on_solids = ufl.max_value(alpha_s, 0.0) / a * c.g  # a (alpha_s/a) rho_s g = alpha_s rho_s g
     solids = phase_momentum_residual(u_s, v_s, p, a, c.rho_s, sigma_s, beta, u_g, gravity_on_solids, dx=dx,
-                                     u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True, grad=grad)
+                                     u_n=u_sn, alpha_n=a_n, dt=c.dt, advective=True, grad=grad,
+                                     skew_ds=ds_all if solids_convection == "skew-symmetric" else None)
     if k_s is not None:
         solids += sink(k_s, u_s, v_s) * dx
     if f_s is not None:

@@ -32,6 +32,10 @@ tfm.limited_slopes (second order where smooth)."""
 PSPG_TAU = ("transient", "steady")
 """PSPG parameter of tfm.pressure_stabilisation: with alpha rho/dt (changes with dt) or with the
 cell's advective rate 2 alpha rho |u_g|/h in its place (free of dt)."""
+SOLIDS_CONVECTION = ("advective", "skew-symmetric")
+"""Form of the solids momentum's convection (tfm.phase_momentum): the advective form
+alpha rho (grad u) u, or its skew-symmetric form with half the solids continuity added, whose
+convection does no work on the discrete kinetic energy however alpha_s jumps between cells."""
 INITIAL_GUESSES = ("extrapolated", "last-step")
 """Newton's first iterate of a step (TimeStepping.initial_guess): the last state carried on at the
 rate of the last step, w^n + dt (w^n - w^(n-1))/dt_(n-1), or the last state w^n itself."""
@@ -356,6 +360,8 @@ class TFMParams:
     """Solids-fraction transport, one of SOLIDS_TRANSPORT."""
     pspg_tau: str = "transient"
     """The P1-P1 pressure stabilisation's parameter, one of PSPG_TAU (tfm.pressure_stabilisation)."""
+    solids_convection: str = "advective"
+    """Form of the solids momentum's convection, one of SOLIDS_CONVECTION (tfm.phase_momentum)."""
     front_back_gap: Optional[float] = None
     """Distance D (m) between the front and back walls of a pseudo-2D slot, or None (no such walls).
     When set, both phases feel the depth-averaged shear of those walls (tfm.front_back_walls)."""
@@ -385,6 +391,7 @@ class TFMParams:
         _choice(self, "solids_advection", ADVECTION)
         _choice(self, "solids_transport", SOLIDS_TRANSPORT)
         _choice(self, "pspg_tau", PSPG_TAU)
+        _choice(self, "solids_convection", SOLIDS_CONVECTION)
         if self.front_back_gap is not None:
             _positive(self, "front_back_gap")
         if self.front_back_gas is not None:

@@ -415,7 +415,8 @@ class TFMSolver:
                                     gas_eddy_viscosity=None if self.turbulence is None
                                     else self.turbulence.eddy_viscosity,
                                     geometry=self.geometry,
-                                    dS=self.geometry.measure(ufl.dS)) + self._wall_terms(ds)
+                                    dS=self.geometry.measure(ufl.dS),
+                                    solids_convection=params.solids_convection) + self._wall_terms(ds)
         if periodic_sides is not None:
             residual += self._x_periodic_terms()
         self._refactor = True

@@ -159,6 +159,12 @@ class Numerics:
                             "(alpha rho/dt in it; the discrete problem changes with dt) or 'steady' "
                             "(2 alpha rho |u_g|/h instead, free of dt; tfm/pressure_stabilisation.py, docs/tfm.md)",
                             rule=r.one_of("transient", "steady"))
+    tfm_solids_convection: str = key("advective", doc="TFM form of the solids momentum's convection: "
+                                     "'advective' (alpha_s rho_s (grad u_s) u_s) or 'skew-symmetric' (with half the "
+                                     "solids continuity residual times u_s added, integrated by parts: no kinetic "
+                                     "energy from the convection however alpha_s jumps between cells; "
+                                     "tfm/phase_momentum.py, docs/tfm.md)",
+                                     rule=r.one_of("advective", "skew-symmetric"))
     tfm_initial_guess: str = key("extrapolated", doc="TFM: Newton's first iterate of each step: "
                                  "'extrapolated' (the last state carried on at the last step's rate of change, "
                                  "solids fraction clipped to [0, packing limit], taken when its residual is the "

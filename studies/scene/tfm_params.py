@@ -77,6 +77,7 @@ _KEYS = {
     ("TFMParams", "solids_advection"): "numerics.tfm_solids_advection",
     ("TFMParams", "solids_transport"): "numerics.tfm_solids_transport",
     ("TFMParams", "pspg_tau"): "numerics.tfm_pspg_tau",
+    ("TFMParams", "solids_convection"): "numerics.tfm_solids_convection",
     ("TFMParams", "front_back_gap"): "geometry.depth", ("TFMParams", "front_back_gas"): "walls.front_back_gas",
     ("Closures", "frictional_viscosity"): "effects.frictional-viscosity-schaeffer",
 }
@@ -232,6 +233,7 @@ def tfm_params(scene) -> tp.TFMParams:
                                        time=time, initial_alpha_s=n.tfm_initial_fraction, element=n.tfm_element,
                                        gas_advection=n.tfm_gas_advection,
                                        solids_advection=n.tfm_solids_advection, pspg_tau=n.tfm_pspg_tau,
+                                       solids_convection=n.tfm_solids_convection,
                                        solids_transport=n.tfm_solids_transport,
                                        front_back_gap=front_back_gap(scene), front_back_gas=front_back_gas(scene),
                                        gas_turbulence=gas_turbulence(scene),
