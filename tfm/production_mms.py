@@ -144,7 +144,8 @@ class ManufacturedRun:
                                     sources=sources(self.params.closures, self.c, x, self.t, self.axisymmetric),
                                     reconstruction=None if self.slopes is None else (self.slopes.slope, self.slopes.centre),
                                     pspg_tau=self.params.pspg_tau, geometry=self.geometry,
-                                    dS=self.geometry.measure(ufl.dS))
+                                    dS=self.geometry.measure(ufl.dS),
+                                    solids_convection=self.params.solids_convection)
         self._p_corner = fem.Function(self.W.sub(2).collapse()[0])
         self.problem = NonlinearProblem(residual, self.w, bcs=self._bcs())
         self.newton = NewtonSolver(self.mesh.comm, self.problem)

@@ -674,10 +674,11 @@ PRODUCTION_TIME_ORDER = 1.0
 
 
 def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg", solids_transport="muscl",
-                   pspg_tau="steady", coordinates="planar", sizes=(8, 16, 32)):
+                   pspg_tau="steady", coordinates="planar", sizes=(8, 16, 32), solids_convection="skew-symmetric"):
     """The production step (tfm.production_mms: both phases, time dependent, advective, the
     stabilisation and transport zhao2008-slot runs with: gas SUPG, solids SUPG outside the dilute
-    limit, the vertex-limited reconstruction, the dt-free PSPG parameter) against its manufactured
+    limit, the vertex-limited reconstruction, the dt-free PSPG parameter, the skew-symmetric solids
+    convection) against its manufactured
     solution: observed orders in space (N ``sizes``, dt 5e-4 s over 0.005 s; the order of the last
     two) and in time (self-convergence on N 16, dt = 0.2 s / 16 -> / 32), each within 0.2 of the
     expected order (the pressure's one-sided). ``coordinates``: 'planar' or 'axisymmetric'
@@ -685,7 +686,8 @@ def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg
     from tfm.params import TFMParams
     from tfm.production_mms import FIELDS, space_orders, time_orders
     params = TFMParams(element="P1-P1", solids_advection=solids_advection, gas_advection=gas_advection,
-                       solids_transport=solids_transport, pspg_tau=pspg_tau, coordinates=coordinates)
+                       solids_transport=solids_transport, pspg_tau=pspg_tau, coordinates=coordinates,
+                       solids_convection=solids_convection)
     errors, space = space_orders(sizes, dt=5e-4, t_end=0.005, params=params)
     diffs, time = time_orders(16, (8, 16, 32), 0.2, params=params)
     records = []
@@ -698,7 +700,7 @@ def production_mms(solids_advection="supg-dilute-viscosity", gas_advection="supg
                               f"{coordinates}; L2 errors on N = " + ", ".join(map(str, sizes)) + ": "
                               + ", ".join(f"{e:.3e}" for e in errors[:, col])
                               + f"; gas {gas_advection}, solids {solids_advection}, transport {solids_transport}, "
-                              f"PSPG tau {pspg_tau}",
+                              f"PSPG tau {pspg_tau}, solids convection {solids_convection}",
                               tolerance=tolerance))
     for col, name in enumerate(FIELDS):
         records.append(record(f"{name} order in dt, T/16->T/32", time[-1, col], PRODUCTION_TIME_ORDER, "-",

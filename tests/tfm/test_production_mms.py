@@ -2,7 +2,7 @@
 
 Observed orders of the fields of `spoutbed verify tfm.production_mms` (P1-P1, PSPG with the dt-free
 parameter, gas SUPG, solids SUPG outside the dilute limit, the vertex-limited solids-fraction
-reconstruction, backward Euler: zhao2008-slot's numerics): in space P1 velocities 2, DG0 solids
+reconstruction, the skew-symmetric solids convection, backward Euler: zhao2008-slot's numerics): in space P1 velocities 2, DG0 solids
 fraction 1, PSPG pressure at least 1; in time every field 1.
 
 With the PSPG parameter that holds alpha rho/dt (numerics.tfm_pspg_tau = 'transient', the default of
@@ -28,7 +28,9 @@ def records():
 def test_observed_order(records, name):
     """numerics.tfm_pspg_tau = 'steady' (2 alpha rho |u_g|/h in place of alpha rho/dt), zhao2008-slot's
     choice: every field converges at order 1 in time (measured 2026-12-18: u_g 1.06, u_s 1.10,
-    alpha_s 1.02, p 1.08) and the space orders hold (u_g 1.89, u_s 1.99, p 2.04)."""
+    alpha_s 1.02, p 1.08) and the space orders hold (u_g 1.89, u_s 1.99, p 2.04); with the
+    skew-symmetric solids convection (2026-12-25) 1.055, 1.096, 1.018, 1.074 in time and 1.894,
+    1.990, 2.044 in space."""
     r = records[name]
     print(f"\n{name}: {r['measured']:.3f} (expected {r['expected']:g}); {r['note']}")
     assert r["rel_error"] <= r["tolerance"], r
