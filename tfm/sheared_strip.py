@@ -104,8 +104,16 @@ def strip_mesh(height, cells):
 class ShearedStrip:
     """The module docstring's flow: ``params`` (a TFMParams: particles, closures, solids wall, solids
     advection; its gas, gravity, front and back walls (none), element and time stepping are replaced
-    here), gap ``height`` H (m) in
-    ``cells`` cells, wall speed difference ``wall_speed`` U (m/s), mean solids fraction ``alpha_s``."""
+    here, and its solids convection is the advective form), gap ``height`` H (m) in
+    ``cells`` cells, wall speed difference ``wall_speed`` U (m/s), mean solids fraction ``alpha_s``.
+
+    The advective convection alpha rho (grad u) u vanishes for the strip's flow u = (u(y), 0), so the
+    strip verifies the closures whichever convection a scene runs. The skew-symmetric form
+    (tfm.phase_momentum.skew_convection) does not fit a one-cell strip standing for a periodic domain:
+    its -1/2 alpha rho ((grad v) u) . u term puts opposite terms on the two sides' duplicated nodes,
+    which cancel only where the nodes are one; with its boundary term on the sides the side-to-side
+    mode took up the energy carried in through one side (the 64-cell Couette strip's LU failed at
+    t = 0.06 s), without it the steady state came out x-dependent (normal stress 5 % off)."""
 
     def __init__(self, params: TFMParams, height, cells, wall_speed, alpha_s):
         check_arguments(params, height, cells, wall_speed, alpha_s)
@@ -114,7 +122,7 @@ class ShearedStrip:
         dt = SHEAR_STEP * height / wall_speed
         m, facet_tags = strip_mesh(height, cells)
         params = dataclasses.replace(params, gas=Gas(rho_g=GAS_DENSITY, mu_g=GAS_VISCOSITY), gravity=0.0,
-                                     front_back_gap=None, gas_turbulence=None,
+                                     front_back_gap=None, gas_turbulence=None, solids_convection="advective",
                                      element="P1-P1", time=TimeStepping(dt=dt, t_end=1e6 * dt, dt_min=1e-3 * dt),
                                      initial_alpha_s=alpha_s, bed_height=2.0 * height)
         self.solver = TFMSolver(m, facet_tags, params, wall_velocity=self.wall_velocity, periodic_sides=SIDE)
