@@ -106,10 +106,18 @@ def shown(cell: str) -> str:
     return f"{value:.{DIGITS}g}" if not cell.startswith("+") else f"{value:+.{DIGITS}g}"
 
 
+EMPTY_CELLS = ("", "-")
+"""What a table cell holds when its quantity does not apply to a run."""
+
+
 def table_html(path, caption) -> str:
+    """The table of CSV ``path``; a column that holds nothing (EMPTY_CELLS) for every row is left off the
+    page (the CSV keeps it): a slot bed's McNab diameter, the NRMSE of runs compared without data."""
     headers, rows = tables.read_csv(pathlib.Path(path).read_text())
-    return TABLE.render(caption=caption, name=pathlib.Path(path).name, headers=headers,
-                        rows=[[shown(c) for c in r] for r in rows], fold=len(rows) > FOLD_ROWS)
+    rows = [r + [""] * (len(headers) - len(r)) for r in rows]
+    keep = [j for j in range(len(headers)) if not rows or any(r[j].strip() not in EMPTY_CELLS for r in rows)]
+    return TABLE.render(caption=caption, name=pathlib.Path(path).name, headers=[headers[j] for j in keep],
+                        rows=[[shown(r[j]) for j in keep] for r in rows], fold=len(rows) > FOLD_ROWS)
 
 
 def section(figs, tabs, index, heading="", note="") -> dict:
