@@ -9,9 +9,9 @@ between neighbouring cells, as at the surface of a packed bed):
   jumps of alpha make large);
 - time derivative: alpha^n rho (u - u^n)/dt . u + 1/2 rho (alpha - alpha^n)/dt |u|^2
   = [alpha rho |u|^2 - alpha^n rho |u^n|^2 + alpha^n rho |u - u^n|^2] / (2 dt)  (pointwise algebra);
-- consistency: for a smooth alpha and u with div(alpha u) = 0 (alpha = 1 + x, u = (1/alpha, 0)
-  stirred by a divergence-free part of its own) the skew form is the advective one; the assembled
-  vectors agree to the discretisation error, which shrinks with h.
+- consistency: for a smooth alpha and u with div(alpha u) = 0 (alpha = 1 + x, alpha u = (1, 0) plus
+  the curl of a stream function) the skew form is the advective one; the assembled vectors agree to
+  the discretisation error, which shrinks with h.
 """
 import numpy as np
 import pytest
@@ -73,8 +73,8 @@ def test_skew_time_derivative_is_the_kinetic_energy_change():
 
 
 def _consistency_gap(n):
-    """||F_skew - F_adv|| / ||F_adv|| for alpha = 1 + x, u = (1/alpha, 0) + curl of a stream function
-    psi/alpha... built so that div(alpha u) = 0 exactly: alpha u = (1, 0) + (dpsi/dy, -dpsi/dx)."""
+    """||F_skew - F_adv|| / ||F_adv|| on an N x N mesh for alpha = 1 + x and
+    alpha u = (1, 0) + (dpsi/dy, -dpsi/dx), so that div(alpha u) = 0 exactly (u interpolated in P2)."""
     msh = mesh.create_unit_square(MPI.COMM_SELF, n, n)
     x = ufl.SpatialCoordinate(msh)
     alpha = 1.0 + x[0]

@@ -49,7 +49,7 @@ def _run(convection):
 
 
 def test_advective_convection_runs_away_at_the_bed_surface():
-    t, failed, _, fastest, _ = _run("advective")
+    t, failed, _, _, _ = _run("advective")
     assert failed and t < END, "the advective form no longer fails here: the case tests nothing"
 
 
