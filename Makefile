@@ -29,8 +29,11 @@ setup: apt $(STAMP)
 demo: setup
 	$(VENV)/bin/spoutbed demo --out $(DEMO_OUT)
 
+# make test spreads the tests over TEST_WORKERS processes (pytest-xdist; auto: one per core).
+TEST_WORKERS ?= auto
+
 test: setup
-	$(PY) -m pytest -q -m "not validate"
+	$(PY) -m pytest -q -n $(TEST_WORKERS) -m "not validate"
 
 validate: setup
 	$(PY) -m pytest -q -m validate

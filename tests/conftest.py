@@ -1,12 +1,45 @@
 """Fixtures shared by the tests of every layer."""
+import json
 import os
 import shutil
 import subprocess
 import sys
+import tempfile
+from pathlib import Path
 
 import pytest
 
 MPIRUN = shutil.which("mpirun")
+
+JIT_WAIT_S = 1800
+"""How long a process of the test session waits for a form another one is compiling (s)."""
+
+
+def pytest_configure(config):
+    """Give the session a dolfinx JIT configuration of its own, with a long wait.
+
+    `make test` runs the tests in parallel workers (pytest-xdist). When two processes compile the
+    same form at once, FFCx's cache makes the second wait for the first's module, by default 10 s
+    (dolfinx.jit's "timeout"), and then fail with a TimeoutError; a TFM Jacobian takes longer than
+    that to compile on an empty cache. dolfinx reads its JIT parameters from
+    $XDG_CONFIG_HOME/dolfinx/dolfinx_jit_parameters.json: the controller (not a worker, which
+    inherits it) points XDG_CONFIG_HOME at a folder of the session's holding that file, before the
+    workers start, so the workers and every command line they run wait up to JIT_WAIT_S.
+    """
+    if hasattr(config, "workerinput"):
+        return
+    home = Path(tempfile.mkdtemp(prefix="spoutbed-tests-config-"))
+    (home / "dolfinx").mkdir()
+    (home / "dolfinx" / "dolfinx_jit_parameters.json").write_text(json.dumps({"timeout": JIT_WAIT_S}))
+    config._spoutbed_config_home = home
+    os.environ["XDG_CONFIG_HOME"] = str(home)
+
+
+def pytest_unconfigure(config):
+    """Remove the session's configuration folder (pytest_configure)."""
+    home = getattr(config, "_spoutbed_config_home", None)
+    if home is not None:
+        shutil.rmtree(home, ignore_errors=True)
 
 
 @pytest.fixture
