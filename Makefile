@@ -29,11 +29,12 @@ setup: apt $(STAMP)
 demo: setup
 	$(VENV)/bin/spoutbed demo --out $(DEMO_OUT)
 
-# make test spreads the tests over TEST_WORKERS processes (pytest-xdist; auto: one per core).
+# make test spreads the tests over TEST_WORKERS processes (pytest-xdist; auto: one per core; an idle
+# worker takes tests queued for another) and lists the 25 slowest.
 TEST_WORKERS ?= auto
 
 test: setup
-	$(PY) -m pytest -q -n $(TEST_WORKERS) -m "not validate"
+	$(PY) -m pytest -q -n $(TEST_WORKERS) --dist worksteal --durations=25 -m "not validate"
 
 validate: setup
 	$(PY) -m pytest -q -m validate
