@@ -18,7 +18,10 @@ Averaged fields over the steps the caller accumulates, step-length weighted: alp
 viscosities of VISCOSITY_FIELDS on DG0 (one value per cell), u_s, u_g (vector) and p on CG1 (dofs of
 a CG1 space), and the phase-weighted (Favre) averages <alpha_s u_s>/<alpha_s>, <alpha_s
 Theta>/<alpha_s> on DG0 (cell midpoints; NaN where <alpha_s> < FAVRE_ALPHA_MIN, i.e. no solids ever
-came), the averages a particle method's mass-weighted bins compare with. ``cell_centres`` and
+came), the averages a particle method's mass-weighted bins compare with, and <alpha_i u_s>/<alpha_i>
+on the CG1 nodes, alpha_i the cells' area-weighted mean around node i: the solids velocity at a point
+(on the axis of a mirror-symmetric mesh, whose nodes lie on it), not a cell's mean, which sits a third
+of a cell or more away from it and so is lower by an amount that changes with the mesh. ``cell_centres`` and
 ``node_coordinates`` locate the DG0 and CG1 values, so ``sample_on_grid`` puts them on a regular
 (x, z) grid; the first ``owned["cell"]`` / ``owned["node"]`` of them are this rank's own (the rest
 ghosts).
@@ -37,7 +40,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import ufl
 from dolfinx import fem
+from dolfinx.fem.petsc import assemble_vector
 from mpi4py import MPI
+from petsc4py import PETSc
 
 from meshes import tags
 from meshes.atomic import write_npz
@@ -114,11 +119,28 @@ class _Diagnostics:
         self.cg1 = {"u_g": fem.Function(self.V1), "u_s": fem.Function(self.V1), "p": fem.Function(self.Q1)}
         self.flux_expr = fem.Expression(alpha_s * u_s, self.V0.element.interpolation_points())
         self.flux = fem.Function(self.V0)
+        q = ufl.TestFunction(self.Q1)
+        self.node_alpha_form = fem.form(alpha_s * q * ufl.dx)
+        self.node_area = self._assembled(fem.form(q * ufl.dx))
         Q0 = solver.theta.function_space
         self.viscosity_exprs = {k: fem.Expression(e, Q0.element.interpolation_points())
                                 for k, e in solver.viscosity_expressions().items()}
         self.viscosity = fem.Function(Q0)
         self.comm = mesh.comm
+
+    @staticmethod
+    def _assembled(form):
+        """The CG1 vector of ``form``, its owned entries summed over the ranks and its ghosts updated."""
+        vec = assemble_vector(form)
+        vec.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
+        vec.ghostUpdate(addv=PETSc.InsertMode.INSERT, mode=PETSc.ScatterMode.FORWARD)
+        with vec.localForm() as local:
+            return local.array.copy()
+
+    def node_alpha(self):
+        """alpha_s at the CG1 nodes: the lumped L2 projection of the DG0 field,
+        alpha_i = int alpha_s phi_i dA / int phi_i dA, the area-weighted mean of the cells around node i."""
+        return self._assembled(self.node_alpha_form) / self.node_area
 
     def _sum(self, form):
         return self.comm.allreduce(fem.assemble_scalar(form), op=MPI.SUM)
@@ -150,6 +172,9 @@ class _Diagnostics:
             out[name] = self.cg1[name].x.array.copy()
         self.flux.interpolate(self.flux_expr)
         out["alpha_s_u_s"] = self.flux.x.array.copy()
+        node_alpha = self.node_alpha()
+        out["alpha_s_node"] = node_alpha
+        out["alpha_s_node_u_s"] = np.repeat(node_alpha, 2) * out["u_s"]
         for name, expr in self.viscosity_exprs.items():
             self.viscosity.interpolate(expr)
             out[name] = self.viscosity.x.array.copy()
@@ -188,15 +213,25 @@ def load_checkpoint(solver, path):
     return {k[4:]: v for k, v in arrays.items() if k.startswith("run.")}
 
 
+def _phase_weighted(alpha, weighted, components=1):
+    """<alpha_s f>/<alpha_s> from the averages ``weighted`` = <alpha_s f> (blocked by ``components``)
+    and ``alpha`` = <alpha_s>; NaN where <alpha_s> < FAVRE_ALPHA_MIN (no solids ever came)."""
+    has = np.repeat(alpha >= FAVRE_ALPHA_MIN, components)
+    return np.where(has, weighted / np.where(has, np.repeat(alpha, components), 1.0), np.nan)
+
+
 def _favre(averages):
-    """<alpha_s u_s>/<alpha_s> (DG0 vector, blocked) and <alpha_s Theta>/<alpha_s> (DG0), NaN without solids."""
+    """Phase-weighted averages: u_s and Theta on DG0 (cell midpoints), and u_s on the CG1 nodes
+    ("u_s_node", <alpha_i u_s>/<alpha_i> with alpha_i the nodal alpha_s of _Diagnostics.node_alpha;
+    absent in sums of a checkpoint written before it)."""
     if not averages:
         return {}
     alpha = averages["alpha_s"]
-    has = alpha >= FAVRE_ALPHA_MIN
-    safe = np.where(has, alpha, 1.0)
-    return {"u_s": np.where(np.repeat(has, 2), averages["alpha_s_u_s"] / np.repeat(safe, 2), np.nan),
-            "theta": np.where(has, averages["alpha_s_theta"] / safe, np.nan)}
+    out = {"u_s": _phase_weighted(alpha, averages["alpha_s_u_s"], 2),
+           "theta": _phase_weighted(alpha, averages["alpha_s_theta"])}
+    if "alpha_s_node_u_s" in averages:
+        out["u_s_node"] = _phase_weighted(averages["alpha_s_node"], averages["alpha_s_node_u_s"], 2)
+    return out
 
 
 class TFMRecorder:
@@ -228,8 +263,8 @@ class TFMRecorder:
         if self.sums is None:
             self.sums = {k: v * weight for k, v in fields.items()}
         else:
-            for k, v in fields.items():
-                self.sums[k] += v * weight
+            for k in self.sums:    # sums of an older checkpoint may lack a field: it stays absent
+                self.sums[k] += fields[k] * weight
         self.weight += weight
 
     def state(self) -> dict:

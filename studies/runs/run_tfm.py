@@ -18,7 +18,8 @@ driver's (studies.driver.loop); this module is the TFM's adapter to it (TFMRun):
 4. inside the averaging window, the fields of tfm.run averaged over time and sampled onto the grid
    shared with CFD-DEM (studies.outputs.results.averaging_grid, tfm.grid_sampling; NaN outside the
    mesh): solids fraction; solids velocity and granular temperature phase-weighted (Favre,
-   <alpha_s u_s>/<alpha_s>, as the particle side's mass-weighted bins); gas velocity and pressure
+   <alpha_s u_s>/<alpha_s>, as the particle side's mass-weighted bins; the velocity from the CG1
+   nodes, the fraction and Theta from the cells); gas velocity and pressure
    plain time averages (as the CFD-DEM gas), the pressure as gauge (+ operating.outlet_pressure);
 5. DIR/checkpoint.npz: solver state, recorder sums and the driver's series (tfm.run; one file per
    MPI rank); field snapshots (solids fraction, granular temperature, both velocities, pressure) as
@@ -205,10 +206,12 @@ class TFMRun:
             v = values[:self.own_n * dim]
             return self.node_sampler(_gather(comm, v if comp is None else v[comp::dim]))
 
+        # the solids velocity from the nodes (tfm.run); from the cells in sums of older checkpoints
+        solids_velocity = (favre["u_s_node"], nodes_of) if "u_s_node" in favre else (favre["u_s"], cells_of)
         fields = {
             "solids_fraction": cells_of(plain["alpha_s"]),
-            "solids_velocity_x": cells_of(favre["u_s"], 0, 2),
-            "solids_velocity_z": cells_of(favre["u_s"], 1, 2),
+            "solids_velocity_x": solids_velocity[1](solids_velocity[0], 0, 2),
+            "solids_velocity_z": solids_velocity[1](solids_velocity[0], 1, 2),
             "granular_temperature": cells_of(favre["theta"]),
             "gas_velocity_x": nodes_of(plain["u_g"], 0, 2),
             "gas_velocity_z": nodes_of(plain["u_g"], 1, 2),
