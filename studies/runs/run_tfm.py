@@ -207,11 +207,11 @@ class TFMRun:
             return self.node_sampler(_gather(comm, v if comp is None else v[comp::dim]))
 
         # the solids velocity from the nodes (tfm.run); from the cells in sums of older checkpoints
-        solids_velocity = (favre["u_s_node"], nodes_of) if "u_s_node" in favre else (favre["u_s"], cells_of)
+        u_s, sample_u_s = (favre["u_s_node"], nodes_of) if "u_s_node" in favre else (favre["u_s"], cells_of)
         fields = {
             "solids_fraction": cells_of(plain["alpha_s"]),
-            "solids_velocity_x": solids_velocity[1](solids_velocity[0], 0, 2),
-            "solids_velocity_z": solids_velocity[1](solids_velocity[0], 1, 2),
+            "solids_velocity_x": sample_u_s(u_s, 0, 2),
+            "solids_velocity_z": sample_u_s(u_s, 1, 2),
             "granular_temperature": cells_of(favre["theta"]),
             "gas_velocity_x": nodes_of(plain["u_g"], 0, 2),
             "gas_velocity_z": nodes_of(plain["u_g"], 1, 2),
