@@ -67,9 +67,9 @@ def test_vila_85_m_per_s_jet_half_a_second(tmp_path):
 
 
 def test_conical_bed_half_a_second(tmp_path):
-    """The conical scene as shipped through the axisymmetric TFM (tfm/form_geometry.py; the algebraic
-    Theta: with the transported one every variant tried stopped within 0.31 s, docs/tfm.md), 0.5 s
-    from the bed patched at 0.65 under the 40 m/s jet."""
+    """The conical scene as shipped through the axisymmetric TFM (tfm/form_geometry.py; the transported
+    Theta with the skew-symmetric convection: with the advective one every variant tried stopped within
+    0.31 s, docs/tfm.md), 0.5 s from the bed patched at 0.65 under the 40 m/s jet."""
     out = tmp_path / "conical"
     assert main(["run", "conical", "--model", "tfm", "--out", str(out), "--set", "numerics.end_time=0.5",
                  "--set", "numerics.average_start=0.25"]) == 0
