@@ -20,6 +20,7 @@ from dem.errors import EscapedParticleError, NonFiniteError, OverlapError
 from dem.neighbour_cells import NeighbourList, chunk_count
 from dem.overlap import find_overlaps
 from dem.params import DEMConfig
+from dem.renumber import gathered
 from dem.state import ParticleState
 from dem.timestep import check_time_step
 from dem.walls import distance_to_walls, triangle_data
@@ -200,13 +201,19 @@ class Simulation:
 
     _PARTICLE_ARRAYS = ("x", "v", "w", "f", "tq", "xref", "radius", "mass", "ids", "phist", "pmask")
 
-    def _permute(self, index: np.ndarray) -> None:
-        """Renumber particles: new p is old index[p] (unlisted particles are dropped)."""
-        n_old = self.x.shape[0]
+    def _renumber(self, index: np.ndarray) -> None:
+        """The particle arrays in a new order: new p is old index[p] (unlisted particles are
+        dropped); the neighbour lists are left in the old numbering."""
         for name in self._PARTICLE_ARRAYS:
-            setattr(self, name, np.ascontiguousarray(getattr(self, name)[index]))
-        self._external = {k: None if a is None else np.ascontiguousarray(a[index]) for k, a in self._external.items()}
+            setattr(self, name, gathered(getattr(self, name), index))
+        self._external = {k: None if a is None else gathered(a, index) for k, a in self._external.items()}
         self._update_inertia()
+
+    def _permute(self, index: np.ndarray) -> None:
+        """Renumber particles and their neighbour lists: new p is old index[p] (unlisted particles
+        are dropped)."""
+        n_old = self.x.shape[0]
+        self._renumber(index)
         self.nlist.permute(index, n_old)
 
     def _remove_above_outlet(self) -> int:
@@ -219,10 +226,14 @@ class Simulation:
 
     def _rebuild(self) -> None:
         """New neighbour lists; every sort_every-th time particles are first renumbered in cell
-        order (as LAMMPS' atom sorting), so that neighbours are close in memory."""
+        order (as LAMMPS' atom sorting), so that neighbours are close in memory and the search
+        takes the half stencil; the new lists take the contact histories from the old ones through
+        the renumbering (NeighbourList.build's old_of_new) instead of renumbering the old lists."""
+        old_of_new = None
         if self.sort_every and self.nlist.builds % self.sort_every == 0 and self.x.shape[0] > 1000:
-            self._permute(self.nlist.spatial_order(self.x, self.radius))
-        self.nlist.build(self.x, self.radius, self.tris, self.tcentre, self.tradius)
+            old_of_new = self.nlist.spatial_order(self.x, self.radius)
+            self._renumber(old_of_new)
+        self.nlist.build(self.x, self.radius, self.tris, self.tcentre, self.tradius, old_of_new)
         self.xref[:] = self.x
 
     def run(self, nsteps: int, checkpoint_every: int | None = None, checkpoint_path=None, callback=None) -> int:
@@ -231,8 +242,8 @@ class Simulation:
         callback(sim), if given, is called after every step.
 
         The steps run in the compiled ``advance``; it comes back here after a drift that needs
-        Python (a bad particle: raise; particles above the outlet: remove; a displacement beyond
-        half the skin: rebuild), then continues with that step's forces ("drifted")."""
+        Python (a bad particle: raise; particles above the outlet: remove; lists that may miss a
+        contact, dem.kernel_template.stale: rebuild), then continues with that step's forces ("drifted")."""
         half2 = (0.5 * self.skin) ** 2
         gone = 0
         left = int(nsteps)

@@ -326,6 +326,19 @@ def plane_wall_loads(x, v, w, rad, mass, planes, phist, pw, dt, out):
             out[i, 3] += abs(fn)
 
 
+
+@njit(cache=True, inline="always")
+def stale(disp2, spread2, half2):
+    """Whether the lists may miss a contact, from the displacements d_i since the last build
+    (Verlet lists with skin s, half2 = (s/2)^2): a pair listed at build time neither way comes into
+    contact unless |d_i - d_j| > s, and a triangle unlisted unless |d_i| > s. Two bounds of
+    |d_i - d_j| hold for every pair: 2 max_k |d_k| (the usual test: max |d| > s/2, disp2 =
+    max_k |d_k|^2), and the diagonal of the box spanning all the d_k and 0, sqrt(sum_q (max_k d_kq -
+    min_k d_kq)^2) (spread2 its square), which also bounds every |d_i| (0 is in the box). Stale
+    when both exceed s: a spout whose particles move one way over a bed at rest reaches the second
+    at twice the time of the first."""
+    return disp2 > half2 and spread2 > 4.0 * half2
+
 @dual(error_model="numpy")
 def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
             x, v, w, rad, mass, inertia, nbr, nstart, hist, bridge, planes, phist, pmask,
@@ -344,8 +357,9 @@ def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
     to be computed. Returns (drifts done, stopped after a drift (1) or clean (0), largest squared
     displacement since xref, number of bad (non-finite or out-of-domain) particles, number above
     the outlet). The call stops right after the drift of a step with a bad particle, a particle
-    above outlet_z or a displacement above half2 (the caller reports, removes or rebuilds, then
-    calls again with drifted = 1); after nmax drifts it finishes the last step and returns clean."""
+    above outlet_z or lists that may have gone stale (``stale``; the caller reports, removes or
+    rebuilds, then calls again with drifted = 1); after nmax drifts it finishes the last step and
+    returns clean. half2 = (skin / 2)^2."""
     n = x.shape[0]
     h = 0.5 * dt
     nchunk = bounds.shape[0] - 1
@@ -361,6 +375,8 @@ def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
     while True:
         drift = done < nmax
         disp = 0.0
+        lo0, lo1, lo2 = 0.0, 0.0, 0.0
+        hi0, hi1, hi2 = 0.0, 0.0, 0.0
         bad = 0
         above = 0
         for i in prange(n):
@@ -381,22 +397,31 @@ def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
                     x[i, q] += dt * v[i, q]
                     if ROTATION:
                         w[i, q] += h * tq[i, q] * ii
-                    e = x[i, q] - xref[i, q]
-                    d2 += e * e
                     if not (x[i, q] >= lo[q] and x[i, q] <= hi[q]):   # also false for NaN
                         ok = False
                     if ROTATION:
                         if not math.isfinite(w[i, q]):
                             ok = False
+                e0 = x[i, 0] - xref[i, 0]
+                e1 = x[i, 1] - xref[i, 1]
+                e2 = x[i, 2] - xref[i, 2]
+                d2 = e0 * e0 + e1 * e1 + e2 * e2
                 if not ok:
                     bad += 1
                 if x[i, 2] > outlet_z:
                     above += 1
                 disp = max(disp, d2)
+                lo0 = min(lo0, e0)
+                lo1 = min(lo1, e1)
+                lo2 = min(lo2, e2)
+                hi0 = max(hi0, e0)
+                hi1 = max(hi1, e1)
+                hi2 = max(hi2, e2)
         if not drift:
             return done, 0, disp, bad, above
         done += 1
-        if bad > 0 or above > 0 or disp > half2:
+        spread2 = (hi0 - lo0) ** 2 + (hi1 - lo1) ** 2 + (hi2 - lo2) ** 2
+        if bad > 0 or above > 0 or stale(disp, spread2, half2):
             return done, 1, disp, bad, above
         for c in prange(nchunk):
             chunk_forces(c, x, v, w, rad, mass, inertia, nbr, nstart, hist, bridge, planes, phist, pmask,

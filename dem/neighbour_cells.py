@@ -8,9 +8,11 @@ spring of the row's particle) and, with cohesion, its bridge flag bridge[e]; no 
 streams only the pairs there are (a padded list of 17 slots per particle cost 30 % more at 64k).
 On a rebuild each new pair looks itself up in the old rows of both its particles (after a
 renumbering the pair may have changed rows: the spring, stored from the other side, then changes
-sign) and carries the history across; pairs in contact come first in their row. Rebuild when the
-largest displacement since the last build exceeds skin/2 (then no pair can have come into contact
-unseen).
+sign) and carries the history across; pairs in contact come first in their row. Rebuild when a
+pair or a triangle may have come into contact unseen (dem.kernel_template.stale: the largest
+displacement since the last build beyond skin/2 and the spread of all displacements, the diagonal
+of the box spanning them and 0, beyond the skin). Particles renumbered in cell order before a build
+are searched with the half stencil.
 
 Threads without races: ``plan_chunks`` cuts the particles into K contiguous chunks of about equal work
 (one per core). A chunk writes the forces of its own particles directly; the reaction on a partner in
@@ -56,17 +58,24 @@ def bin_particles(x, lo, inv_cell, dims):
 
 
 @dual()
-def find_pairs(x, rad, reach, lo, inv_cell, dims, start, order, tmp, cnt):
+def find_pairs(x, rad, reach, lo, inv_cell, dims, start, order, tmp, cnt, half):
     """Partners j > i of every particle i (|x_i - x_j| < r_i + r_j + reach) into the rows of tmp
     (width = capacity); cnt[i] their number (it may exceed the capacity: grow and redo). The grid
     (lo, inv_cell, dims) must have a layer of empty cells all round (``padded_grid``), so that the
     3 x 3 neighbour rows of a cell need no bounds test; each row of 3 cells is one contiguous run of
-    ``order``. Returns the largest count."""
+    ``order``. Returns the largest count.
+
+    half: the particles are numbered in the cell order of this grid (``order`` is the identity, as
+    after NeighbourList.spatial_order): every particle of a later cell has a larger index, so the
+    partners j > i lie in the forward half of the 27 cells (LAMMPS' half stencil with newton on):
+    the rest of i's own row of 3 cells after i, and the 3 x 3 rows (dz, dy) = (0, 1), (1, -1),
+    (1, 0), (1, 1). 14 cells scanned instead of 27, no j > i test."""
     n = x.shape[0]
     cap = tmp.shape[1]
     last = cap - 1
     d0 = dims[0]
     d01 = dims[0] * dims[1]
+    rows = 5 if half else 9
     most = 0
     for i in prange(n):
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
@@ -75,16 +84,24 @@ def find_pairs(x, rad, reach, lo, inv_cell, dims, start, order, tmp, cnt):
         c1 = min(max(int((xi1 - lo[1]) * inv_cell), 1), dims[1] - 2)
         c2 = min(max(int((xi2 - lo[2]) * inv_cell), 1), dims[2] - 2)
         c_ = 0
-        for r in range(9):
-            c = (c2 - 1 + r // 3) * d01 + (c1 - 1 + r % 3) * d0 + c0
-            for s in range(start[c - 1], start[c + 2]):
+        for r in range(rows):
+            if half:
+                # row 0: (dz, dy) = (0, 0) from i on; rows 1-4: (0, 1), (1, -1), (1, 0), (1, 1)
+                dz = 0 if r < 2 else 1
+                dy = 0 if r == 0 else (1 if r == 1 else r - 3)
+            else:
+                dz = r // 3 - 1
+                dy = r % 3 - 1
+            c = (c2 + dz) * d01 + (c1 + dy) * d0 + c0
+            first = i + 1 if (half and r == 0) else start[c - 1]
+            for s in range(first, start[c + 2]):
                 j = order[s]
                 dx = x[j, 0] - xi0
-                dy = x[j, 1] - xi1
-                dz = x[j, 2] - xi2
+                dy_ = x[j, 1] - xi1
+                dz_ = x[j, 2] - xi2
                 cut = ri + rad[j]
                 # few candidates are partners (under 10 %): a branch that is mostly not taken
-                if (j > i) & (dx * dx + dy * dy + dz * dz < cut * cut):
+                if (half or j > i) & (dx * dx + dy_ * dy_ + dz_ * dz_ < cut * cut):
                     # beyond the capacity the last slot is overwritten; the count says so
                     tmp[i, min(c_, last)] = j
                     c_ += 1
@@ -94,46 +111,48 @@ def find_pairs(x, rad, reach, lo, inv_cell, dims, start, order, tmp, cnt):
 
 
 @dual()
-def fill_rows(x, rad, tmp, nstart, old_start, old_nbr, old_hist, old_bridge, nbr, hist, bridge):
+def fill_rows(x, rad, tmp, nstart, old_of_new, old_start, old_nbr, old_hist, old_bridge, nbr, hist, bridge):
     """The CSR rows (nbr, hist, bridge at nstart) of the partners in tmp, each pair's history taken
-    from the old rows of both its particles (old rows hold partners in the current numbering; a
-    pair found in the partner's old row takes the spring with the opposite sign); pairs in contact
-    first in their row (the force kernel's contact test then changes its outcome once per row
-    rather than at random: fewer mispredicted branches)."""
+    from the old rows of both its particles (the old rows are in the numbering before the last
+    renumbering: particle i was old_of_new[i]; a pair found in the partner's old row takes the
+    spring with the opposite sign); pairs in contact first in their row (the force kernel's contact
+    test then changes its outcome once per row rather than at random: fewer mispredicted branches)."""
     n = x.shape[0]
     n_old = old_start.shape[0] - 1
     has_bridge = bridge.shape[0] > 0 and old_bridge.shape[0] > 0
     # which old rows hold any history at all (most rows of a loose system hold none)
-    carry = np.zeros(n, dtype=np.bool_)
-    for i in prange(min(n, n_old)):
-        for o in range(old_start[i], old_start[i + 1]):
+    carry = np.zeros(max(n, n_old), dtype=np.bool_)
+    for o_i in prange(n_old):
+        for o in range(old_start[o_i], old_start[o_i + 1]):
             if old_hist[o, 0] != 0.0 or old_hist[o, 1] != 0.0 or old_hist[o, 2] != 0.0:
-                carry[i] = True
+                carry[o_i] = True
                 break
             if has_bridge and old_bridge[o] != 0:
-                carry[i] = True
+                carry[o_i] = True
                 break
     for i in prange(n):
         e0 = nstart[i]
         m = nstart[i + 1] - e0
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        o_i = old_of_new[i]
         p = 0
         for k in range(m):
             j = tmp[i, k]
+            o_j = old_of_new[j]
             h0, h1, h2 = 0.0, 0.0, 0.0
             b = 0
             found = False
-            if carry[i]:
-                for o in range(old_start[i], old_start[i + 1]):
-                    if old_nbr[o] == j:
+            if o_i < n_old and carry[o_i]:
+                for o in range(old_start[o_i], old_start[o_i + 1]):
+                    if old_nbr[o] == o_j:
                         h0, h1, h2 = old_hist[o, 0], old_hist[o, 1], old_hist[o, 2]
                         if has_bridge:
                             b = old_bridge[o]
                         found = True
                         break
-            if not found and carry[j]:
-                for o in range(old_start[j], old_start[j + 1]):
-                    if old_nbr[o] == i:
+            if not found and o_j < n_old and carry[o_j]:
+                for o in range(old_start[o_j], old_start[o_j + 1]):
+                    if old_nbr[o] == o_i:
                         h0, h1, h2 = -old_hist[o, 0], -old_hist[o, 1], -old_hist[o, 2]
                         if has_bridge:
                             b = old_bridge[o]
@@ -171,10 +190,11 @@ def padded_grid(x: np.ndarray, cell: float):
 
 @dual()
 def build_triangle_candidates(x, rad, reach, tris, centre, tri_radius, glo, ginv, gdims, gstart, gitems,
-                              old_w, old_wn, old_h, wnbr, wnn, whist):
+                              old_of_new, old_w, old_wn, old_h, wnbr, wnn, whist):
     """Triangles closer than r_i + reach to particle i: those the wall grid (dem.wall_grid, margin
     >= r_max + reach) lists for the particle's cell, bounding-sphere test first, then the exact
-    closest point; history carried. Returns the largest candidate count (> capacity: grow and redo)."""
+    closest point; history carried from the old candidates of particle old_of_new[i]. Returns the
+    largest candidate count (> capacity: grow and redo)."""
     n = x.shape[0]
     cap = wnbr.shape[1]
     hw = whist.shape[2]
@@ -201,10 +221,11 @@ def build_triangle_candidates(x, rad, reach, tris, centre, tri_radius, glo, ginv
                         wnbr[i, cnt] = t
                         for q in range(hw):
                             whist[i, cnt, q] = 0.0
-                        for o in range(old_wn[i]):
-                            if old_w[i, o] == t:
+                        o_i = old_of_new[i]
+                        for o in range(old_wn[o_i]):
+                            if old_w[o_i, o] == t:
                                 for q in range(hw):
-                                    whist[i, cnt, q] = old_h[i, o, q]
+                                    whist[i, cnt, q] = old_h[o_i, o, q]
                                 break
                     cnt += 1
         wnn[i] = min(cnt, cap)
@@ -256,10 +277,28 @@ def chunk_count(n: int) -> int:
     return max(1, min(os.cpu_count() or 1, 64, n // 2000))
 
 
+@njit(cache=True)
+def bounding_box(x):
+    """(lo, hi): the componentwise minimum and maximum of the rows of x (n, 3), n >= 1, in one
+    pass (numpy's x.min(axis=0) and x.max(axis=0) took 0.9 ms at 16k particles, here, at every
+    neighbour-list build)."""
+    lo = x[0].copy()
+    hi = x[0].copy()
+    for i in range(1, x.shape[0]):
+        for q in range(x.shape[1]):
+            v = x[i, q]
+            if v < lo[q]:
+                lo[q] = v
+            if v > hi[q]:
+                hi[q] = v
+    return lo, hi
+
+
 def grid_for(x: np.ndarray, cell: float, max_cells: int = 50_000_000):
     """Grid anchor, inverse cell size and dims covering all particles."""
-    lo = x.min(axis=0) - 1e-9
-    hi = x.max(axis=0) + 1e-9
+    lo, hi = bounding_box(np.ascontiguousarray(x, dtype=np.float64))
+    lo -= 1e-9
+    hi += 1e-9
     dims = np.maximum(np.ceil((hi - lo) / cell).astype(np.int64), 1)
     if int(np.prod(dims)) > max_cells:
         # very sparse systems: coarser cells keep memory bounded (still correct, just slower)
@@ -369,11 +408,16 @@ class NeighbourList:
                 "list": np.str_("csr")}
 
     def spatial_order(self, x: np.ndarray, rad: np.ndarray) -> np.ndarray:
-        """Cell-sorted particle order (for renumbering particles so neighbours sit close in memory)."""
-        cell = 2.0 * float(rad.max()) + self.reach
-        lo, inv_cell, dims = grid_for(x, cell)
+        """Cell-sorted particle order (for renumbering particles so neighbours sit close in memory):
+        the order of the grid ``build`` bins them on, so that after the renumbering ``build`` finds
+        them in cell order and searches the half stencil."""
+        lo, inv_cell, dims = padded_grid(x, self._cell(rad))
         _, order = bin_particles(x, lo, inv_cell, dims)
         return order
+
+    def _cell(self, rad: np.ndarray) -> float:
+        """Cell size of the search grid: the largest pair distance that is listed."""
+        return 2.0 * float(rad.max()) + self.reach
 
     def _csr_arrays(self, e: int):
         sp = self._spare
@@ -392,23 +436,29 @@ class NeighbourList:
                 np.empty((n, self.wcap, 4)))
 
     def build(self, x: np.ndarray, rad: np.ndarray, tris: np.ndarray, tri_centre: np.ndarray,
-              tri_radius: np.ndarray) -> None:
+              tri_radius: np.ndarray, old_of_new: np.ndarray | None = None) -> None:
+        """New lists of the particles at x. The old lists (their contact histories carried over)
+        are in the particles' numbering before the last renumbering: particle i was old_of_new[i]
+        (None: the same numbering). Particles in the cell order of ``spatial_order`` get the half
+        stencil search (find_pairs, half)."""
         n = x.shape[0]
-        cell = 2.0 * float(rad.max()) + self.reach
-        lo, inv_cell, dims = padded_grid(x, cell)
+        old_of_new = np.arange(n, dtype=np.int64) if old_of_new is None else np.asarray(old_of_new, np.int64)
+        lo, inv_cell, dims = padded_grid(x, self._cell(rad))
         start, order = bin_particles(x, lo, inv_cell, dims)
+        half = bool(np.array_equal(order, np.arange(n)))
         cnt = np.empty(n, dtype=np.int64)
         while True:
             if self._tmp is None or self._tmp.shape != (n, self.capacity):
                 self._tmp = np.empty((n, self.capacity), dtype=np.uint32)
-            most = find_pairs(x, rad, self.reach, lo, inv_cell, dims, start, order, self._tmp, cnt)
+            most = find_pairs(x, rad, self.reach, lo, inv_cell, dims, start, order, self._tmp, cnt, half)
             if most <= self.capacity:
                 break
             self.capacity = int(most * 1.25) + 1
         nstart = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(cnt, out=nstart[1:])
         nbr, hist, bridge, full = self._csr_arrays(int(nstart[-1]))
-        fill_rows(x, rad, self._tmp, nstart, self.start, self.nbr, self.hist, self.bridge, nbr, hist, bridge)
+        fill_rows(x, rad, self._tmp, nstart, old_of_new, self.start, self.nbr, self.hist, self.bridge, nbr, hist,
+                  bridge)
         self._spare = self._own
         self._own = full
         self.start, self.nbr, self.hist, self.bridge = nstart, nbr, hist, bridge
@@ -421,7 +471,7 @@ class NeighbourList:
             while True:
                 wnbr, wnn, whist = self._warrays(n)
                 most = build_triangle_candidates(x, rad, self.reach, tris, tri_centre, tri_radius, gr.lo,
-                                                 gr.inv_cell, gr.dims, gr.start, gr.items,
+                                                 gr.inv_cell, gr.dims, gr.start, gr.items, old_of_new,
                                                  self.wnbr, self.wnn, self.whist, wnbr, wnn, whist)
                 if most <= self.wcap:
                     break

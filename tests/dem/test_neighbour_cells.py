@@ -161,7 +161,56 @@ def test_serial_and_threaded_searches_agree():
     for fn in (find_pairs.serial, find_pairs.parallel):
         tmp = np.zeros((n, 40), np.uint32)
         cnt = np.zeros(n, np.int64)
-        fn(x, r, 0.5e-3, lo, inv, dims, start, order, tmp, cnt)
+        fn(x, r, 0.5e-3, lo, inv, dims, start, order, tmp, cnt, False)
         out.append([set(tmp[i, :cnt[i]].tolist()) for i in range(n)])
     assert out[0] == out[1]
     assert out[0] == [{j for j in s if j > i} for i, s in enumerate(_brute(x, r, 0.5e-3))]
+
+
+def test_half_stencil_of_cell_ordered_particles_matches_brute_force():
+    """Particles renumbered in the cell order of spatial_order: build finds them in order and
+    searches the forward half of the 27 cells; the rows equal brute force's partners j > i, serial
+    and threaded, polydisperse (cells sized by the largest pair)."""
+    rng = np.random.default_rng(12)
+    n = 2500
+    x0 = rng.random((n, 3)) * [0.05, 0.012, 0.03]
+    r = rng.uniform(0.6e-3, 1.2e-3, n)
+    nl = NeighbourList(n, reach=0.4e-3, cohesion=False, n_tri=0)
+    order = nl.spatial_order(x0, r)
+    x, r = x0[order], r[order]
+    lo, inv, dims = padded_grid(x, 2 * r.max() + 0.4e-3)
+    start, again = bin_particles(x, lo, inv, dims)
+    np.testing.assert_array_equal(again, np.arange(n))          # the build's binning finds them in order
+    want = [{j for j in s if j > i} for i, s in enumerate(_brute(x, r, 0.4e-3))]
+    for fn in (find_pairs.serial, find_pairs.parallel):
+        tmp = np.zeros((n, 40), np.uint32)
+        cnt = np.zeros(n, np.int64)
+        fn(x, r, 0.4e-3, lo, inv, dims, start, again, tmp, cnt, True)
+        assert [set(tmp[i, :cnt[i]].tolist()) for i in range(n)] == want
+    nl.build(x, r, *_empty_tris())
+    assert _rows(nl) == want
+
+
+def test_history_follows_the_pair_through_a_renumbered_build():
+    """build(..., old_of_new) with the old lists left in the old numbering carries every spring
+    as permute() then build() does: the same rows and the same histories."""
+    n = 1500
+    rng, x, r, nl = _random_bed(n, 8, True)
+    for i in range(n):
+        for e in range(*nl.row(i).indices(nl.nbr.shape[0])):
+            nl.hist[e] = (i + 1.0, nl.nbr[e] + 1.0, 0.25)
+            nl.bridge[e] = 1
+    twin = NeighbourList(n, reach=0.5e-3, cohesion=True, n_tri=0)
+    twin.restore({k: np.copy(v) for k, v in nl.history().items()}, 0)
+    x2 = x + rng.normal(scale=2e-5, size=x.shape)
+    order = nl.spatial_order(x2, r)
+    nl.build(x2[order], r, *_empty_tris(), old_of_new=order)
+    twin.permute(order, n)
+    twin.build(x2[order], r, *_empty_tris())
+    np.testing.assert_array_equal(nl.start, twin.start)
+    for i in range(n):
+        a, b = nl.row(i), twin.row(i)
+        got = dict(zip(nl.nbr[a].tolist(), map(tuple, nl.hist[a])))
+        assert got == dict(zip(twin.nbr[b].tolist(), map(tuple, twin.hist[b])))
+        assert dict(zip(nl.nbr[a].tolist(), nl.bridge[a])) == dict(zip(twin.nbr[b].tolist(), twin.bridge[b]))
+    assert np.count_nonzero(nl.hist[:, 2]) > 0.9 * nl.nbr.shape[0]
