@@ -40,6 +40,9 @@ Front and back walls (GasParams.front_back_gas; off by default and then not buil
 friction of the two walls of the pseudo-2D bed, depth D apart, -eps k(|u^n|) u with k of
 coupling.closures.front_back_gas (12 mu/D^2 laminar, Dean's channel friction turbulent), the same
 closure as the TFM's gas; implicit in u beside the drag (in A as well: A = rho eps/dt + beta + eps k).
+k is cellwise (DG0, as beta), from the cell mean of u^n: as a UFL expression of u^n (a power 3/4 of
+its speed) it raised the quadrature degree of all three forms, and the pressure system's assembly
+took 11 ms a step instead of 1.6 (zhao2008-slot, d_m/d_p = 4).
 """
 from __future__ import annotations
 
@@ -55,7 +58,7 @@ from petsc4py import PETSc
 
 from coupling.boundary.inlet_schedule import inlet_fraction
 from coupling.closures.front_back_gas import sink_coefficient
-from coupling.closures.math_ops import UFL_OPS
+from coupling.closures.math_ops import NUMPY_OPS
 from coupling.fem import fast_assembly
 from coupling.fem.petsc_options import configure
 from coupling.fem.jit import JIT_OPTIONS
@@ -120,6 +123,11 @@ def _solver(comm, A, kind, prefix):
     ksp.setTolerances(rtol=RTOL[kind], atol=1e-30, max_it=1000)
     ksp.setInitialGuessNonzero(True)
     return configure(ksp, prefix)
+
+
+K_EPSILON_ITERATIVE = {"ksp_type": "gmres", "pc_type": "ilu", "ksp_rtol": 1e-10}
+"""The k and eps solves of the iterative gas (GasParams.linear_solver): ILU(0)-GMRES, 3 iterations a
+solve on zhao2008-slot (within 5e-14 of LU, 1.1 ms a solve less); prefixes gas_k_, gas_epsilon_."""
 
 
 class _Linear:
@@ -373,7 +381,9 @@ class VansGas:
         walls, distance = (wall_nodes(self.Q, facet_tags, WALL) if prm.wall == "wall-function" else (None, None))
         return GasTurbulence(self.mesh, self.u, self.eps, prm.rho_g, prm.mu_g, self.beta, prm.turbulence,
                              inlet, self.inlet_superficial_speed, wall_dofs=walls, wall_distance=distance,
-                             velocity_wall_distance=None if distance is None else distance / prm.degree)
+                             velocity_wall_distance=None if distance is None else distance / prm.degree,
+                             quadrature_degree=2 * prm.degree + 1,
+                             petsc_options=K_EPSILON_ITERATIVE if prm.linear_solver == "iterative" else None)
 
     def _wall_shear_coefficient(self):
         """rho u_tau/u+(y_p+) with u_tau of the wall law at the previous step's velocity and y_p of the
@@ -383,10 +393,19 @@ class VansGas:
 
     def _front_back_coefficient(self):
         """eps k(|u^n|) (kg/m3/s): the front and back walls' friction on the gas, depth apart, lagged
-        one step in its speed (coupling.closures.front_back_gas, the law params.front_back_gas)."""
-        prm, u_n = self.params, self.u_n
-        return self.eps * sink_coefficient(UFL_OPS, prm.front_back_gas, ufl.sqrt(ufl.dot(u_n, u_n)), self.rho,
-                                           self.mu, prm.depth)
+        one step in its speed (coupling.closures.front_back_gas, the law params.front_back_gas); k
+        is the DG0 Function that _update_front_back fills."""
+        self.front_back_k = fem.Function(self.D0, name="front_back_gas_coefficient")
+        return self.eps * self.front_back_k
+
+    def _update_front_back(self):
+        """k(|u^n|) of every cell, at the speed of the cell mean of u^n (exact for P1 and P2)."""
+        prm = self.params
+        ip.cell_mean_velocity(self.u_n.x.array, self._vel_dofs, prm.degree, self._u_cell)
+        speed = np.hypot(self._u_cell[:, 0], self._u_cell[:, 1])
+        k = sink_coefficient(NUMPY_OPS, prm.front_back_gas, speed, prm.rho_g, prm.mu_g, prm.depth)
+        self.front_back_k.x.array[: speed.shape[0]] = k
+        self.front_back_k.x.scatter_forward()
 
     def effective_viscosity(self):
         """mu, or mu + mu_t with the k-epsilon gas (Pa s): the viscosity of tau and of SUPG."""
@@ -482,6 +501,7 @@ class VansGas:
         h = np.max([np.linalg.norm(X[:, i] - X[:, j], axis=1) for i, j in ((0, 1), (0, 2), (1, 2))], axis=0)
         self._inv_h = np.ascontiguousarray(1.0 / h)
         self._vel_dofs = ip.dof_table(self.V, n_cells)
+        self._u_cell = np.zeros((n_cells, 2))       # cell means of u^n (the front and back walls' speed)
 
     # ------------------------------------------------------------------ inputs
     def set_hydrostatic_pressure(self):
@@ -532,6 +552,8 @@ class VansGas:
         self.u_in.value[:] = -self.inlet_speed(t_new) * self.n_in
         self.u_n.x.array[:] = self.u.x.array
         self.u_star.x.array[:] = self.u.x.array   # the predictor's initial guess: u* = u^n + O(dt)
+        if self.params.front_back_gas is not None:
+            self._update_front_back()
         self.predictor.solve()
         self.pressure.solve()
         self.u.x.array[:] = self.u_star.x.array   # the correction's initial guess: u^{n+1} - u* = O(dt grad phi)

@@ -3,7 +3,8 @@
 A closure such as a drag law is written once as ``law(ops, a, b, ...)`` using only the names below.
 Called with ``UFL_OPS`` and UFL operands it builds a UFL expression (the TFM forms); compiled by
 ``coupling.closures.drag.jit_law`` with ``NUMBA_OPS`` it becomes a scalar numba function (per particle in
-CFD-DEM); with ``PY_OPS`` it evaluates plain floats (documentation, quick checks).
+CFD-DEM); with ``PY_OPS`` it evaluates plain floats (documentation, quick checks); with ``NUMPY_OPS``
+numpy arrays elementwise (a coefficient at every cell of a mesh).
 
 Names: sqrt, exp, log (natural), log10, atan, pow(a, b) = a**b, lt/le/gt/ge(a, b) conditions,
 where(condition, if_true, if_false), and pi.
@@ -58,6 +59,12 @@ PY_OPS = types.SimpleNamespace(
     where=lambda c, a, b: a if c else b, pi=math.pi,
 )
 NUMBA_OPS = _make_numba_ops()
+NUMPY_OPS = types.SimpleNamespace(
+    name="numpy",
+    sqrt=np.sqrt, exp=np.exp, log=np.log, log10=np.log10, atan=np.arctan, pow=np.power,
+    lt=np.less, le=np.less_equal, gt=np.greater, ge=np.greater_equal, where=np.where, pi=math.pi,
+)
+"""Elementwise over numpy arrays (a closure evaluated at every cell at once)."""
 
 
 class _LazyUFL:

@@ -20,8 +20,8 @@ PREFIXES = {
             "(tfm_ksp_: gmres, right preconditioning) and PC (tfm_pc_: lu, MUMPS, refactorised when it "
             "goes stale)",
     "tfm_theta_": "TFM granular energy step (transported Theta): KSP preonly, PC lu, MUMPS",
-    "gas_k_": "k equation of the k-epsilon gas (both models): KSP preonly, PC lu",
-    "gas_epsilon_": "epsilon equation of the k-epsilon gas (both models): KSP preonly, PC lu",
+    "gas_k_": "k equation of the k-epsilon gas (both models): KSP preonly, PC lu (TFM); KSP gmres, PC ilu, rtol 1e-10 (CFD-DEM)",
+    "gas_epsilon_": "epsilon equation of the k-epsilon gas (both models): KSP preonly, PC lu (TFM); KSP gmres, PC ilu, rtol 1e-10 (CFD-DEM)",
     "gas_predictor_": "CFD-DEM gas momentum predictor: in parallel runs gmres with SOR, with the direct "
                       "reference solver (coupling.params.GasParams linear_solver 'direct') preonly and lu "
                       "(MUMPS); the serial default is coupling.krylov's numba GMRES: no PETSc options",

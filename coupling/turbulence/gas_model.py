@@ -34,6 +34,7 @@ import ufl
 from dolfinx import fem
 from dolfinx.fem.petsc import assemble_vector
 from petsc4py import PETSc
+from scipy.spatial import cKDTree
 
 from coupling.turbulence.inlet import inlet_epsilon, inlet_k
 from coupling.turbulence.k_epsilon import STANDARD, bounded_eddy_viscosity, strain_rate
@@ -52,6 +53,22 @@ The sqrt(6) is that of realizability: the smallest normal stress 2/3 k - 2 nu_t 
 Boussinesq stress is >= 0 for T <= 1/(3 C_mu lambda_max), and the largest eigenvalue of a
 traceless strain is at most (2/3)^(1/2) |S|. In a log layer (S k/eps = C_mu^(-1/2)) the bound at
 0.6 is 0.6 (2/6)^(1/2) / C_mu^(1/2) = 1.15 times k/eps there: it leaves the wall layer alone."""
+
+
+def _nodes_at(u, space, dofs):
+    """The nodes of the Lagrange vector Function ``u`` at the P1 ``dofs`` of ``space`` (u's value
+    there is the value of those nodes: P1 and P2 have nodes at the vertices), or None when u is not
+    such a Function (a UFL expression: GasTurbulence then interpolates it into P1, 2 ms a step on
+    zhao2008-slot's 2,474 cells)."""
+    if not isinstance(u, fem.Function) or u.function_space.ufl_element().family() not in ("Lagrange", "Q"):
+        return None
+    nodes = u.function_space.tabulate_dof_coordinates()
+    at = space.tabulate_dof_coordinates()[dofs]
+    dist, index = cKDTree(nodes).query(at)
+    scale = float(np.ptp(nodes, axis=0).max()) or 1.0
+    if dofs.size and float(dist.max()) > 1e-10 * scale:
+        return None
+    return index.astype(np.int64)
 
 
 def _number(value) -> float:
@@ -98,7 +115,7 @@ class GasTurbulence:
     the DG0 Function the gas stress reads."""
 
     def __init__(self, mesh, u_g, alpha_g, rho_g, mu_g, beta, model, inlet_dofs, inlet_speed, wall_dofs=None,
-                 wall_distance=None, velocity_wall_distance=None):
+                 wall_distance=None, velocity_wall_distance=None, quadrature_degree=None, petsc_options=None):
         """``u_g``, ``alpha_g``: the gas velocity and fraction of the accepted state (Functions or UFL
         expressions, read when ``step`` runs); ``beta``: the gas-particle exchange coefficient of that
         state (UFL, kg/m3/s); ``model``: GasKEpsilon; ``inlet_dofs``: the P1 dofs of the inlet
@@ -106,7 +123,8 @@ class GasTurbulence:
         standard wall functions (coupling.turbulence.wall_function: u_tau from the wall law at the
         tangential speed of each, a distance ``velocity_wall_distance`` (m) from the wall, k and eps
         there from u_tau, eps at ``wall_distance``), or None (zero flux of both at every wall). The
-        wall's u_tau is ``friction_velocity`` (P1, zero away from those dofs), for the gas's wall shear."""
+        wall's u_tau is ``friction_velocity`` (P1, zero away from those dofs), for the gas's wall shear.
+        ``quadrature_degree``, ``petsc_options``: those of KEpsilonStep (None: UFL's estimate, LU)."""
         self.model, self._inlet_speed = model, inlet_speed
         space = fem.FunctionSpace(mesh, ("Lagrange", 1))
         self._k_in, self._eps_in = fem.Constant(mesh, 0.0), fem.Constant(mesh, 0.0)
@@ -118,13 +136,17 @@ class GasTurbulence:
             self._nu = _number(mu_g) / _number(rho_g)
             self.friction_velocity = fem.Function(space, name="gas_friction_velocity")
             self._k_wall, self._eps_wall = fem.Function(space), fem.Function(space)
-            self._u_nodes = fem.Function(fem.VectorFunctionSpace(mesh, ("Lagrange", 1)))
-            self._u_at_nodes = fem.Expression(u_g, self._u_nodes.function_space.element.interpolation_points())
+            self._u_g = u_g
+            self._wall_velocity_nodes = _nodes_at(u_g, space, wall_dofs)
+            if self._wall_velocity_nodes is None:   # an expression: interpolated into P1 at each step
+                self._u_nodes = fem.Function(fem.VectorFunctionSpace(mesh, ("Lagrange", 1)))
+                self._u_at_nodes = fem.Expression(u_g, self._u_nodes.function_space.element.interpolation_points())
             # before the inlet's: the inlet's value wins on the corners
             bcs[0].insert(0, fem.dirichletbc(self._k_wall, wall_dofs))
             bcs[1].insert(0, fem.dirichletbc(self._eps_wall, wall_dofs))
         self.k_eps = KEpsilonStep(space, u_g, alpha_g, rho_g, mu_g, dt=1.0, k_bcs=bcs[0], eps_bcs=bcs[1],
-                                  interaction=beta, production_limit=PRODUCTION_LIMIT, realizability=REALIZABILITY)
+                                  interaction=beta, production_limit=PRODUCTION_LIMIT, realizability=REALIZABILITY,
+                                  quadrature_degree=quadrature_degree, petsc_options=petsc_options)
         self.eddy_viscosity = fem.Function(fem.FunctionSpace(mesh, ("DG", 0)), name="gas_eddy_viscosity")
         self._mu_t = fem.Expression(realizable_eddy_viscosity(rho_g, self.k_eps.k, self.k_eps.eps, ufl.grad(u_g)),
                                     self.eddy_viscosity.function_space.element.interpolation_points())
@@ -151,8 +173,11 @@ class GasTurbulence:
         gas's wall penalty holds u . n = 0; coupling.turbulence.wall_function)."""
         if self._wall_dofs is None:
             return
-        self._u_nodes.interpolate(self._u_at_nodes)
-        speed = np.linalg.norm(self._u_nodes.x.array.reshape(-1, 2)[self._wall_dofs], axis=1)
+        if self._wall_velocity_nodes is not None:
+            speed = np.linalg.norm(self._u_g.x.array.reshape(-1, 2)[self._wall_velocity_nodes], axis=1)
+        else:
+            self._u_nodes.interpolate(self._u_at_nodes)
+            speed = np.linalg.norm(self._u_nodes.x.array.reshape(-1, 2)[self._wall_dofs], axis=1)
         u_tau = log_law_friction_velocity(speed, self._velocity_wall_distance, self._nu)
         dofs = self._wall_dofs
         self.friction_velocity.x.array[dofs] = u_tau

@@ -87,11 +87,14 @@ class KEpsilonStep:
 
     ``space``: a scalar P1 FunctionSpace; ``u`` (vector), ``alpha``, ``rho``, ``mu``: the phase's
     fields, given; ``k_bcs``, ``eps_bcs``: dolfinx DirichletBCs on ``space`` (inlets), zero flux
-    elsewhere; ``picard``: iterations per step (>= 1)."""
+    elsewhere; ``picard``: iterations per step (>= 1); ``quadrature_degree``: the degree of the
+    quadrature of the non-lumped terms (None: UFL's estimate, which for the production and the
+    eddy viscosity's powers and bounds is 9 to 13, 19 to 37 points a triangle; the CFD-DEM gas
+    takes that of its momentum forms, 2 p + 1 for its velocity of degree p)."""
 
     def __init__(self, space, u, alpha, rho, mu, dt, coefficients: KEpsilonCoefficients = STANDARD,
                  k_bcs=(), eps_bcs=(), picard=1, k_min=1e-15, eps_min=1e-15, petsc_options=None,
-                 interaction=None, production_limit=None, realizability=None):
+                 interaction=None, production_limit=None, realizability=None, quadrature_degree=None):
         element = space.ufl_element()
         if element.family() not in ("Lagrange", "Q") or element.degree() != 1 or element.value_shape():
             raise ValueError(f"space must be scalar P1 (Lagrange degree 1), got {element}")
@@ -101,6 +104,8 @@ class KEpsilonStep:
             raise ValueError(f"dt must be > 0, got {dt!r}")
         mesh = space.mesh
         self.space, self.coefficients, self.picard = space, coefficients, int(picard)
+        self._dx = (ufl.dx(domain=mesh) if quadrature_degree is None
+                    else ufl.dx(domain=mesh, metadata={"quadrature_degree": int(quadrature_degree)}))
         self.k_min, self.eps_min = float(k_min), float(eps_min)
         self.dt = fem.Constant(mesh, float(dt))
         self.k, self.eps = fem.Function(space, name="k"), fem.Function(space, name="epsilon")
@@ -137,7 +142,7 @@ class KEpsilonStep:
         diffusivity mu + mu_t*/sigma_k, sink_rate rho eps*/k*, source P_k*; for eps: mu + mu_t*/sigma_eps,
         C_2 rho eps*/k, C_1 eps*/k P_k*."""
         phi, v = ufl.TrialFunction(self.space), ufl.TestFunction(self.space)
-        dx, lumped = ufl.dx(domain=self.space.mesh), _lumped(self.space.mesh)
+        dx, lumped = self._dx, _lumped(self.space.mesh)
         a = (alpha * (rho / self.dt + sink_rate) * phi * v * lumped
              + alpha * rho * ufl.dot(u, ufl.grad(phi)) * v * dx
              + alpha * diffusivity * ufl.dot(ufl.grad(phi), ufl.grad(v)) * dx)

@@ -97,3 +97,23 @@ def test_the_bound_keeps_the_normal_stresses_positive(rate):
     u = ufl.as_vector((rate * x[0], -rate * x[1]))
     mu_t = fem.assemble_scalar(fem.form(realizable_eddy_viscosity(rho, k, eps, ufl.grad(u)) * ufl.dx))
     assert 2.0 / 3.0 * k - 2.0 * mu_t / rho * rate >= 0.0
+
+
+def test_wall_speed_read_from_the_velocity_nodes_equals_its_p1_interpolation():
+    """GasTurbulence reads the wall's gas speed from the nodes of a P2 velocity Function at the wall's
+    P1 dofs (gas_model._nodes_at) instead of interpolating the velocity into P1: the same values, on a
+    mesh whose dofs are numbered differently in the two spaces; an expression gets no nodes."""
+    from coupling.turbulence.gas_model import _nodes_at
+    square = mesh.create_unit_square(MPI.COMM_SELF, 7, 5)
+    p1 = fem.FunctionSpace(square, ("Lagrange", 1))
+    u = fem.Function(fem.VectorFunctionSpace(square, ("Lagrange", 2)))
+    u.interpolate(lambda x: np.vstack([np.sin(3 * x[0]) + x[1] ** 2, np.cos(2 * x[1]) * x[0]]))
+    walls = fem.locate_dofs_geometrical(p1, lambda x: np.isclose(x[0], 0.0) | np.isclose(x[1], 1.0))
+    nodes = _nodes_at(u, p1, walls)
+    at_p1 = fem.Function(fem.VectorFunctionSpace(square, ("Lagrange", 1)))
+    at_p1.interpolate(u)
+    want = np.linalg.norm(at_p1.x.array.reshape(-1, 2)[walls], axis=1)
+    got = np.linalg.norm(u.x.array.reshape(-1, 2)[nodes], axis=1)
+    np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-14)
+    assert not np.array_equal(nodes, walls)
+    assert _nodes_at(2.0 * u, p1, walls) is None
