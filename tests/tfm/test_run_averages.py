@@ -78,3 +78,29 @@ def test_phase_weighted_nodal_velocity_weights_by_nodal_fraction_and_step(record
     # the plain time average of the nodal velocity differs by far more than that tolerance
     plain = sum(w * u_z(nodes.T) for _, u_z, w in states) / 4.0
     assert np.max(np.abs(plain - num / den)) > 0.1
+
+
+def test_sums_of_a_checkpoint_without_the_nodal_fields_keep_the_cell_velocity(recorder):
+    """Sums saved before the nodal fields existed (a checkpoint of older code: no alpha_s_node,
+    alpha_s_node_u_s) resume as they are: later steps add to the fields they have and no others, the
+    result has the cell-centre Favre velocity and no nodal one, and that cell velocity is the
+    alpha_s-weighted mean of the two states computed here (so the resumed run's averages stay one
+    consistent kind)."""
+    solver, diag = recorder.solver, recorder.diagnostics
+    dofs, _ = _cells_and_areas(diag.Q1)
+    centre = diag.Q1.tabulate_dof_coordinates()[:, :2][dofs].mean(axis=1)
+    first, second = 0.1 + 4.0 * centre[:, 1], 0.5 - 3.0 * centre[:, 1]
+    recorder.sums, recorder.weight = None, 0.0
+    _set_state(solver, first, lambda x: 0.5 + 0.0 * x[0])
+    recorder.accumulate(2.0)
+    saved = recorder.state()
+    old = {k: v for k, v in saved.items() if not k.startswith("rec.sum.alpha_s_node")}
+    assert len(old) == len(saved) - 2
+    recorder.load(old)
+    _set_state(solver, second, lambda x: 2.0 + 0.0 * x[0])
+    recorder.accumulate(1.0)
+    assert "alpha_s_node" not in recorder.sums and "alpha_s_node_u_s" not in recorder.sums
+    favre = recorder.result({}).favre
+    assert "u_s_node" not in favre
+    want = (2.0 * first * 0.5 + 1.0 * second * 2.0) / (2.0 * first + 1.0 * second)
+    np.testing.assert_allclose(favre["u_s"].reshape(-1, 2)[: len(want), 1], want, rtol=1e-10)
