@@ -326,7 +326,6 @@ def plane_wall_loads(x, v, w, rad, mass, planes, phist, pw, dt, out):
             out[i, 3] += abs(fn)
 
 
-
 @njit(cache=True, inline="always")
 def stale(disp2, spread2, half2):
     """Whether the lists may miss a contact, from the displacements d_i since the last build
@@ -338,6 +337,7 @@ def stale(disp2, spread2, half2):
     when both exceed s: a spout whose particles move one way over a bed at rest reaches the second
     at twice the time of the first."""
     return disp2 > half2 and spread2 > 4.0 * half2
+
 
 @dual(error_model="numpy")
 def advance(nmax, drifted, inv_mass, inv_inertia, xref, lo, hi, outlet_z, half2,
