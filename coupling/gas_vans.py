@@ -51,8 +51,7 @@ import time
 import numpy as np
 import ufl
 from dolfinx import fem, mesh as dmesh
-from dolfinx.fem.petsc import (apply_lifting, assemble_matrix, assemble_vector, create_matrix,
-                               create_vector, set_bc)
+from dolfinx.fem.petsc import assemble_vector, create_vector
 from mpi4py import MPI
 from petsc4py import PETSc
 
@@ -61,7 +60,7 @@ from coupling.closures.front_back_gas import sink_coefficient
 from coupling.closures.math_ops import NUMPY_OPS
 from coupling.fem import fast_assembly
 from coupling.fem.petsc_options import configure
-from coupling.fem.jit import JIT_OPTIONS
+from coupling.fem.linear_system import LinearSystem, compiled
 from coupling import krylov
 from coupling import interpolate as ip
 from coupling.params import GasParams
@@ -84,11 +83,6 @@ from meshes.tags import INLET, OUTLET, WALL
 # and a few 1e-8 after 40 steps of the test against LU (limit 1e-7), five orders below the
 # splitting and discretisation errors of the step (O(dt), O(h^2) on cells of 4 d_p).
 RTOL = {"gmres": 1e-10, "cg": 1e-10, "gmres_sor": 1e-9, "cg_jacobi": 1e-9}
-
-def _form(form):
-    """fem.form with the gas kernels' compiler flags (coupling.fem.jit.JIT_OPTIONS)."""
-    return fem.form(form, jit_params=JIT_OPTIONS)
-
 
 def _solver(comm, A, kind, prefix):
     """A PETSc KSP for one system of the fractional step (the serial velocity systems are solved
@@ -148,52 +142,28 @@ class _Linear:
     """
 
     def __init__(self, a, L, bcs, target, kind, prefix, fast=False, order=None):
-        self.a, self.L, self.bcs, self.target = _form(a), _form(L), bcs, target
-        fast = fast and fast_assembly.supported(self.a)
+        self.bcs, self.target = bcs, target
         self.krylov = None
-        if fast and kind == "gmres":
-            order = np.arange(target.x.array.size) if order is None else order
-            self.fast = fast_assembly.FastMatrix(self.a, bcs, order=order, block=2)
+        blocked = kind in ("gmres", "cg") and target.function_space.dofmap.index_map_bs > 1
+        nodes = {"order": np.arange(target.x.array.size) if order is None else order, "block": 2}
+        self.system = LinearSystem(a, L, bcs, fast=fast, matrix_type="baij" if blocked else None,
+                                   **(nodes if kind == "gmres" else {}))
+        self.a, self.L, self.fast, self.fast_b = self.system.a, self.system.L, self.system.fast, self.system.fast_b
+        self.A, self.b = self.system.A, self.system.b
+        if self.fast is not None and kind == "gmres":
             indptr, indices, self.values = self.fast.bsr
             self.krylov = krylov.Bsr2Gmres(indptr, indices, RTOL["gmres"])
             self.order = self.fast.order
             self.b_ordered, self.x_ordered = np.empty(self.order.size), np.empty(self.order.size)
-        elif fast:
-            self.fast = fast_assembly.FastMatrix(self.a, bcs)
-        else:
-            self.fast = None
-        self.fast_b = (fast_assembly.FastVector(self.L, self.fast, bcs)
-                       if self.fast is not None and fast_assembly.supported_linear(self.L) else None)
-        if self.fast is not None:
-            self.A = self.fast.A
-        else:
-            if kind in ("gmres", "cg"):
-                kind = {"gmres": "gmres_sor", "cg": "cg_jacobi"}[kind]
-            blocked = kind in ("gmres_sor", "cg_jacobi") and target.function_space.dofmap.index_map_bs > 1
-            self.A = create_matrix(self.a, "baij" if blocked else None)
-        self.b = create_vector(self.L)
+        elif self.fast is None and kind in ("gmres", "cg"):
+            kind = {"gmres": "gmres_sor", "cg": "cg_jacobi"}[kind]
         self.ksp = _solver(target.function_space.mesh.comm, self.A, kind, prefix) if self.krylov is None else None
         self.assemble_s, self.solve_s, self.iterations = 0.0, 0.0, 0   # totals over the calls
 
     def solve(self):
         """Assemble A and b (with Dirichlet lifting) and solve into ``target``."""
         t0 = time.perf_counter()
-        if self.fast is not None:
-            self.fast.assemble()
-        else:
-            self.A.zeroEntries()
-            assemble_matrix(self.A, self.a, bcs=self.bcs)
-            self.A.assemble()
-        if self.fast_b is not None:
-            with self.b.localForm() as loc:
-                self.fast_b.assemble(loc.array_w)   # with the lifting of self.fast's element matrices
-        else:
-            with self.b.localForm() as loc:
-                loc.set(0.0)
-            assemble_vector(self.b, self.L)
-            apply_lifting(self.b, [self.a], [self.bcs])
-        self.b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)
-        set_bc(self.b, self.bcs)
+        self.system.assemble()
         t1 = time.perf_counter()
         if self.krylov is not None:
             x = self.target.x.array
@@ -231,7 +201,7 @@ class _ComponentwiseMass:
     dolfinx numbers the collapsed component k as dofs 2 i + k, checked)."""
 
     def __init__(self, a, L, V, target):
-        self.a, self.L, self.bcs, self.target = _form(a), _form(L), [], target
+        self.a, self.L, self.bcs, self.target = compiled(a), compiled(L), [], target
         self.fast = fast_assembly.FastMatrix(self.a, [])
         self.fast_b = fast_assembly.FastVector(self.L)
         self.A = self.fast.A

@@ -44,6 +44,22 @@ def configure(solver, prefix: str):
     return solver
 
 
+def ksp_with(comm, A, settings: dict, prefix: str):
+    """A PETSc KSP on the operator ``A`` with the code's ``settings`` ({option: value} without a
+    prefix, e.g. {"ksp_type": "preonly", "pc_type": "lu"}, as dolfinx's LinearProblem takes them),
+    then the user's options under ``prefix`` over them (``configure``)."""
+    ksp = PETSc.KSP().create(comm)
+    ksp.setOperators(A)
+    database, private = PETSc.Options(), f"{prefix}code{id(ksp)}_"
+    for name, value in settings.items():
+        database[private + name] = value
+    ksp.setOptionsPrefix(private)
+    ksp.setFromOptions()
+    for name in settings:
+        database.delValue(private + name)
+    return configure(ksp, prefix)
+
+
 def split_option(text: str):
     """(name, value) of a command-line 'NAME=VALUE' or 'NAME' (a flag: value ''), with any leading '-'
     dropped; ValueError with the rule when NAME has none of the PREFIXES (longest first)."""

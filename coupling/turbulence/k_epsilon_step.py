@@ -58,10 +58,9 @@ from __future__ import annotations
 import numpy as np
 import ufl
 from dolfinx import fem
-from dolfinx.fem.petsc import LinearProblem
 
-from coupling.fem.jit import JIT_OPTIONS
-from coupling.fem.petsc_options import configure
+from coupling.fem.linear_system import LinearSystem
+from coupling.fem.petsc_options import ksp_with
 
 from .k_epsilon import STANDARD, KEpsilonCoefficients, bounded_eddy_viscosity, eddy_viscosity, eps_sink_rate, eps_source
 from .k_epsilon import k_sink_rate, production, strain_rate
@@ -129,11 +128,8 @@ class KEpsilonStep:
         k_forms = self._forms(k_n, u, alpha, rho, mu + mu_t / c.sigma_k, k_sink, p_k)
         eps_forms = self._forms(e_n, u, alpha, rho, mu + mu_t / c.sigma_eps, eps_sink, eps_source(k_bounded, e_l, p_k, c))
         opts = LU if petsc_options is None else petsc_options
-        self._k_problem = LinearProblem(*k_forms, bcs=list(k_bcs), u=self.k, petsc_options=opts, jit_params=JIT_OPTIONS)
-        self._eps_problem = LinearProblem(*eps_forms, bcs=list(eps_bcs), u=self.eps, petsc_options=opts,
-                                          jit_params=JIT_OPTIONS)
-        configure(self._k_problem.solver, "gas_k_")   # the user's PETSc options (coupling.fem.petsc_options)
-        configure(self._eps_problem.solver, "gas_epsilon_")
+        self._k_equation = _Equation(*k_forms, k_bcs, self.k, opts, "gas_k_")
+        self._eps_equation = _Equation(*eps_forms, eps_bcs, self.eps, opts, "gas_epsilon_")
 
     def _forms(self, old, u, alpha, rho, diffusivity, sink_rate, source):
         """(a, L) of one equation of the module docstring, for the unknown phi:
@@ -164,14 +160,30 @@ class KEpsilonStep:
         for _ in range(self.picard):
             for lag, new in zip(self._lag, (self.k, self.eps)):
                 lag.x.array[:] = new.x.array
-            self._k_problem.solve()
+            self._k_equation.solve()
             np.maximum(self.k.x.array, self.k_min, out=self.k.x.array)
-            self._eps_problem.solve()
+            self._eps_equation.solve()
             np.maximum(self.eps.x.array, self.eps_min, out=self.eps.x.array)
 
     def eddy_viscosity(self, rho):
         """mu_t = rho C_mu k^2/eps of the current fields, a UFL expression (coupling.turbulence.k_epsilon)."""
         return eddy_viscosity(rho, self.k, self.eps, self.coefficients)
+
+
+class _Equation:
+    """One of the two equations: its forms' LinearSystem (coupling.fem.fast_assembly where the forms
+    qualify, dolfinx otherwise: the same matrix and right-hand side to round-off) and a KSP of the
+    code's ``settings`` with the user's PETSc options under ``prefix`` (coupling.fem.petsc_options)."""
+
+    def __init__(self, a, L, bcs, target, settings, prefix):
+        self.system, self.target = LinearSystem(a, L, bcs), target
+        self.ksp = ksp_with(target.function_space.mesh.comm, self.system.A, settings, prefix)
+
+    def solve(self):
+        """Assemble at the current coefficients and solve into ``target``."""
+        A, b = self.system.assemble()
+        self.ksp.solve(b, self.target.vector)
+        self.target.x.scatter_forward()
 
 
 def _lumped(mesh):

@@ -10,7 +10,7 @@ import pytest
 from mpi4py import MPI
 from petsc4py import PETSc
 
-from coupling.fem.petsc_options import PREFIXES, configure, set_options, split_option, user_options
+from coupling.fem.petsc_options import PREFIXES, configure, ksp_with, set_options, split_option, user_options
 from studies.cli import main
 
 
@@ -49,6 +49,23 @@ def test_the_user_options_win_under_their_prefix_only(options):
     assert user_options() == {"gas_k_ksp_rtol": "1e-9", "gas_k_ksp_type": "cg"}
 
 
+def test_ksp_with_takes_the_code_settings_then_the_user_options_and_leaves_no_private_names(options):
+    """The code's settings dict ({"ksp_type": "cg", "pc_type": "jacobi"}) applied, the user's
+    gas_k_pc_type over it, the prefix gas_k_, and nothing of the settings left in the database."""
+    A = PETSc.Mat().createAIJ([4, 4], comm=MPI.COMM_SELF)
+    A.setUp()
+    diagonal = A.createVecLeft()
+    diagonal.set(2.0)
+    A.setDiagonal(diagonal)
+    A.assemble()
+    options({"gas_k_pc_type": "none"})
+    before = set(PETSc.Options().getAll())
+    ksp = ksp_with(MPI.COMM_SELF, A, {"ksp_type": "cg", "pc_type": "jacobi", "ksp_rtol": 1e-7}, "gas_k_")
+    assert ksp.getType() == "cg" and ksp.getTolerances()[0] == pytest.approx(1e-7)
+    assert ksp.getPC().getType() == "none" and ksp.getOptionsPrefix() == "gas_k_"
+    assert set(PETSc.Options().getAll()) == before
+
+
 def test_an_unknown_prefix_is_a_programming_error():
     with pytest.raises(ValueError, match="prefix"):
         configure(_ksp(), "gas_")
@@ -85,7 +102,7 @@ def test_the_tfm_newton_step_and_the_k_epsilon_steps_read_theirs(options):
     options({"tfm_ksp_rtol": "1e-9", "gas_k_pc_type": "jacobi", "gas_k_ksp_type": "gmres"})
     solver = TFMSolver(*tagged_rectangle(0.02, 0.04, 2, 4), TFMParams(gas_turbulence=GasKEpsilon()))
     assert solver._snes.getKSP().getTolerances()[0] == pytest.approx(1e-9)
-    k_solver, eps_solver = solver.turbulence.k_eps._k_problem.solver, solver.turbulence.k_eps._eps_problem.solver
+    k_solver, eps_solver = solver.turbulence.k_eps._k_equation.ksp, solver.turbulence.k_eps._eps_equation.ksp
     assert k_solver.getType() == "gmres" and k_solver.getPC().getType() == "jacobi"
     assert eps_solver.getType() == "preonly" and eps_solver.getPC().getType() == "lu"
 
