@@ -158,7 +158,8 @@ def _tfm():
                "seed 001 Eqs. 3-4", "transported granular temperature"),
         Effect("granular-temperature-algebraic", "granular-temperature", TFM,
                "production (-p_s I + tau_s):grad u_s = gamma_Theta + 3 beta Theta (local equilibrium)",
-               "seed 001 Eq. 3 without transport (Syamlal et al., MFIX theory guide 1993)",
+               "seed 001 Eq. 3 without transport, its Table 2's 'phase property' (Fluent's algebraic "
+               "formulation; Syamlal et al., MFIX theory guide 1993)",
                "algebraic (equilibrium) granular temperature"),
         Effect("radial-distribution-lun", "radial-distribution", TFM,
                "g0 = [1 - (alpha_s/alpha_s,max)^1/3]^-1",
