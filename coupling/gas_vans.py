@@ -145,9 +145,9 @@ class _Linear:
         self.bcs, self.target = bcs, target
         self.krylov = None
         blocked = kind in ("gmres", "cg") and target.function_space.dofmap.index_map_bs > 1
-        nodes = {"order": np.arange(target.x.array.size) if order is None else order, "block": 2}
-        self.system = LinearSystem(a, L, bcs, fast=fast, matrix_type="baij" if blocked else None,
-                                   **(nodes if kind == "gmres" else {}))
+        nodes = ({"order": np.arange(target.x.array.size) if order is None else order, "block": 2}
+                 if kind == "gmres" else {})   # the predictor's node-blocked BSR matrix (coupling.krylov)
+        self.system = LinearSystem(a, L, bcs, fast=fast, matrix_type="baij" if blocked else None, **nodes)
         self.a, self.L, self.fast, self.fast_b = self.system.a, self.system.L, self.system.fast, self.system.fast_b
         self.A, self.b = self.system.A, self.system.b
         if self.fast is not None and kind == "gmres":

@@ -53,12 +53,12 @@ class LinearSystem:
             self.A.zeroEntries()
             assemble_matrix(self.A, self.a, bcs=self.bcs)
             self.A.assemble()
-        with self.b.localForm() as local:
-            if self.fast_b is not None:
+        if self.fast_b is not None:
+            with self.b.localForm() as local:
                 self.fast_b.assemble(local.array_w)   # with the lifting of self.fast's element matrices
-            else:
+        else:
+            with self.b.localForm() as local:
                 local.set(0.0)
-        if self.fast_b is None:
             assemble_vector(self.b, self.L)
             apply_lifting(self.b, [self.a], [self.bcs])
         self.b.ghostUpdate(addv=PETSc.InsertMode.ADD, mode=PETSc.ScatterMode.REVERSE)

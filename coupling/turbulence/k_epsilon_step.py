@@ -181,7 +181,7 @@ class _Equation:
 
     def solve(self):
         """Assemble at the current coefficients and solve into ``target``."""
-        A, b = self.system.assemble()
+        _, b = self.system.assemble()
         self.ksp.solve(b, self.target.vector)
         self.target.x.scatter_forward()
 
