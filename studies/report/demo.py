@@ -21,7 +21,7 @@ patched below the packing limit with a ramped jet (docs/tfm.md, "The packed star
 
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[2] / "docs" / "runs"
-REFERENCE_RUNS = ("zhao2008-slot-reference/tfm", "zhao2008-slot-reference/dem")
+REFERENCE_RUNS = ("zhao2008-slot-reference/tfm", "zhao2008-slot-reference/dem-10s")
 """The committed runs of the scene as shipped (the k-epsilon gas with wall functions on the mirror-symmetric
 mesh), one per model."""
 REFERENCE_HEADING = "The real answer: the committed reference runs of zhao2008-slot (docs/runs)"
