@@ -128,7 +128,9 @@ class Numerics:
                      "above it is taken again with fewer, and where even one DEM step exceeds it the run stops "
                      "(exit 1, one line; the state before that step is checkpointed, --resume may raise it). "
                      "1: the gas crosses at most a cell per step (zhao2008-slot reaches 2.4 at dt_gas = 1e-4 s "
-                     "while its jet opens the bed)", rule=r.positive())
+                     "while its jet opens the bed; there 2.5 instead of 1 costs 1.5x less CPU time, with the spout "
+                     "1.8 % slower and 4 % wider, beyond their errors, and the fountain unchanged: "
+                     "docs/runs/zhao2008-slot-reference)", rule=r.positive())
     end_time: float = key(2.0, unit="s", doc="simulated time", rule=r.positive())
     average_start: float = key(1.0, unit="s", doc="start of the time-averaging window", rule=r.non_negative())
     average_end: Optional[float] = key(None, unit="s", doc="end of the averaging window (default end_time)",
